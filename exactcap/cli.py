@@ -1,0 +1,102 @@
+"""The ``exactcap`` command-line tool.
+
+``exactcap analyse POLYGON.json [--json]`` prints every equilibrium grasp of the polygon
+with the capturing intervals of the immobilizing squeezing ones. Exit status: 0 on
+success, 2 on bad input or usage (one line on stderr, no traceback), 3 on an internal
+error (a bug; set ``EXACTCAP_DEBUG=1`` for the traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from typing import NoReturn
+
+from exactcap import __version__
+from exactcap.analysis import analyse
+from exactcap.errors import InputError
+from exactcap.io import analysis_document, dumps, load_polygon
+from exactcap.report import render_report
+
+__all__ = ["main"]
+
+EXIT_OK = 0
+EXIT_BAD_INPUT = 2
+EXIT_INTERNAL = 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line and exit with status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="exactcap",
+        description="Exact two-finger grasps and capturing intervals of simple polygons.",
+    )
+    parser.add_argument("--version", action="version", version=f"exactcap {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    analyse_parser = commands.add_parser(
+        "analyse",
+        aliases=["analyze"],
+        help="find every equilibrium grasp and rank the immobilizing ones",
+        description=(
+            "Find every strict equilibrium grasp of a polygon for point fingers, classify it "
+            "(types 1-6), and rank the immobilizing squeezing grasps by the width of their "
+            "capturing interval (Sudsang et al., Section IV-B). Everything is decided exactly."
+        ),
+    )
+    analyse_parser.add_argument("polygon", help='polygon file: {"vertices": [[x, y], ...]}')
+    analyse_parser.add_argument("--json", action="store_true", help="machine-readable output")
+    analyse_parser.add_argument(
+        "--merge-collinear",
+        action="store_true",
+        help="merge straight (collinear) vertices instead of refusing them",
+    )
+    analyse_parser.add_argument(
+        "--stretching",
+        choices=["immobilizing", "all", "none"],
+        default="immobilizing",
+        help="which stretching grasps to report (default: the immobilizing type 1)",
+    )
+    return parser
+
+
+def _run_analyse(arguments: argparse.Namespace) -> int:
+    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    analysis = analyse(polygon, include_stretching=arguments.stretching)
+    if arguments.json:
+        sys.stdout.write(dumps(analysis_document(analysis)))
+    else:
+        sys.stdout.write(render_report(analysis))
+    return EXIT_OK
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    arguments = _parser().parse_args(argv)
+    try:
+        return _run_analyse(arguments)
+    except InputError as error:
+        print(f"exactcap: error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:
+        return EXIT_OK
+    except Exception as error:  # a bug: report it in one line unless debugging
+        if os.environ.get("EXACTCAP_DEBUG"):
+            raise
+        print(
+            f"exactcap: internal error: {type(error).__name__}: {error} "
+            "(a bug; rerun with EXACTCAP_DEBUG=1 for details)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,32 @@
+"""Exception hierarchy of exactcap.
+
+Every error a user can cause by bad input is an :class:`InputError`; its message is one
+line that names the problem and where it is, so the command-line tool can print it as
+is and exit with status 2. Anything else that escapes is a bug in exactcap.
+"""
+
+from __future__ import annotations
+
+
+class ExactcapError(Exception):
+    """Base class of every error exactcap raises on purpose."""
+
+
+class InputError(ExactcapError, ValueError):
+    """Bad input: a number, a file or a polygon that exactcap must refuse.
+
+    The message is a single line naming the problem and its place (a vertex, an edge,
+    a JSON path), in the user's own indices.
+    """
+
+
+class NumberError(InputError):
+    """A value that is not an exact rational number in a form exactcap accepts."""
+
+
+class PolygonError(InputError):
+    """A vertex list that is not a valid simple polygon."""
+
+
+class InvariantError(ExactcapError, AssertionError):
+    """An internal guarantee failed (for example ``D* <= |mn|``): always a bug in exactcap."""

@@ -1,0 +1,210 @@
+"""Reading polygon files and writing results as JSON, exactly.
+
+Input format (``examples/*.json``)::
+
+    {"name": "notched rectangle", "vertices": [[0, 0], [4, 0], ["5", "1"], ...]}
+
+``"vertices"`` is required, ``"name"`` optional, and no other key is accepted. Coordinates
+are JSON numbers or strings; a JSON number is read from its literal text as an exact decimal
+(``0.1`` is 1/10), never through ``float``. ``NaN``/``Infinity``, booleans, ``null``,
+duplicate keys and malformed JSON are refused, each with a one-line :class:`InputError`.
+
+Output (:func:`analysis_document`): exact values as strings (``"26"``, ``"169/4"``), floats
+correctly rounded from them, deterministic key order.
+"""
+
+from __future__ import annotations
+
+import json
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from exactcap import __version__
+from exactcap.analysis import Analysis
+from exactcap.errors import InputError
+from exactcap.grasps import EdgeFeature, Feature, Grasp
+from exactcap.intervals import CapturingInterval
+from exactcap.polygon import Point, Polygon
+from exactcap.radicals import nearest_float_sqrt
+from exactcap.rationals import format_rational
+
+__all__ = [
+    "analysis_document",
+    "dumps",
+    "grasp_document",
+    "load_polygon",
+    "parse_json",
+    "polygon_from_document",
+]
+
+
+class _JsonNumber(str):
+    """The literal text of a JSON number, kept for exact parsing."""
+
+    __slots__ = ()
+
+
+def _refuse_constant(name: str) -> Any:
+    raise InputError(f"{name} is not an exact number")
+
+
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    document: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in document:
+            raise InputError(f"duplicate key {key!r}")
+        document[key] = value
+    return document
+
+
+def parse_json(text: str) -> Any:
+    """Parse JSON text, keeping numbers as their literal text; refuse NaN and duplicates."""
+    try:
+        return json.loads(
+            text,
+            parse_float=_JsonNumber,
+            parse_int=_JsonNumber,
+            parse_constant=_refuse_constant,
+            object_pairs_hook=_unique_keys,
+        )
+    except json.JSONDecodeError as error:
+        raise InputError(
+            f"invalid JSON at line {error.lineno} column {error.colno}: {error.msg}"
+        ) from None
+    except RecursionError:
+        raise InputError("invalid JSON: nested too deeply") from None
+
+
+def polygon_from_document(
+    document: Any, *, merge_collinear: bool = False, default_name: str | None = None
+) -> Polygon:
+    """Build a :class:`Polygon` from a parsed polygon document (see the module docstring).
+
+    ``default_name`` names a polygon whose document has no ``"name"``.
+    """
+    if not isinstance(document, dict):
+        raise InputError("a polygon file must hold a JSON object with a 'vertices' list")
+    unknown = sorted(set(document) - {"vertices", "name"})
+    if unknown:
+        raise InputError(
+            f"unknown key {unknown[0]!r} (a polygon has 'vertices' and optionally 'name')"
+        )
+    if "vertices" not in document:
+        raise InputError("missing key 'vertices'")
+    vertices = document["vertices"]
+    if not isinstance(vertices, list):
+        raise InputError("'vertices' must be a list of [x, y] pairs")
+    name = document.get("name")
+    if name is not None and (not isinstance(name, str) or isinstance(name, _JsonNumber)):
+        raise InputError("'name' must be a string")
+    if name is None:
+        name = default_name
+    return Polygon(vertices, name=name, merge_collinear=merge_collinear)
+
+
+def load_polygon(path: str | Path, *, merge_collinear: bool = False) -> Polygon:
+    """Read and validate a polygon file. Errors are :class:`InputError` prefixed by the path."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise InputError(f"{path}: not UTF-8 text (byte {error.start})") from None
+    try:
+        document = parse_json(text)
+        return polygon_from_document(
+            document, merge_collinear=merge_collinear, default_name=path.stem
+        )
+    except InputError as error:
+        raise type(error)(f"{path}: {error}") from None
+
+
+def _exact(value: Fraction) -> str:
+    return format_rational(value)
+
+
+def _float_or_none(value: float) -> float | None:
+    """JSON has no infinities: a float too large for a double is written as null."""
+    return value if value not in (float("inf"), float("-inf")) else None
+
+
+def _point(point: Point) -> list[str]:
+    return [_exact(point[0]), _exact(point[1])]
+
+
+def _feature(feature: Feature) -> dict[str, Any]:
+    if isinstance(feature, EdgeFeature):
+        document: dict[str, Any] = {"edge": feature.index}
+        if len(feature.chain) > 1:
+            document["merged_edges"] = list(feature.chain)
+        return document
+    return {"vertex": feature.index}
+
+
+def _interval(interval: CapturingInterval) -> dict[str, Any]:
+    witness = interval.witness
+    attained: dict[str, Any] = {"endpoint": {"vertex": witness.endpoint}}
+    if witness.ray is not None:
+        attained["ray"] = {
+            "from": {"vertex": witness.ray[0]},
+            "through": {"vertex": witness.ray[1]},
+        }
+    else:
+        attained["line"] = {"edge": witness.line}
+    attained["nearest"] = witness.nearest
+    return {
+        "lo_squared": _exact(interval.lo_squared),
+        "hi_squared": _exact(interval.hi_squared),
+        "lo": _float_or_none(interval.lo),
+        "hi": _float_or_none(interval.hi),
+        "width": _float_or_none(interval.width),
+        "attained": attained,
+    }
+
+
+def grasp_document(grasp: Grasp) -> dict[str, Any]:
+    """One grasp as a JSON-ready dict (keys in a fixed order)."""
+    document: dict[str, Any] = {
+        "type": int(grasp.type),
+        "kind": grasp.kind.value,
+        "immobilizing": grasp.immobilizing,
+        "features": [_feature(feature) for feature in grasp.features],
+        "fingers": None if grasp.fingers is None else [_point(p) for p in grasp.fingers],
+    }
+    if grasp.family is not None:
+        document["family"] = [[_point(p) for p in segment] for segment in grasp.family]
+    document["distance_squared"] = _exact(grasp.distance_squared)
+    document["distance"] = _float_or_none(nearest_float_sqrt(grasp.distance_squared))
+    if grasp.interval is not None:
+        document["interval"] = _interval(grasp.interval)
+    return document
+
+
+def analysis_document(analysis: Analysis) -> dict[str, Any]:
+    """The whole analysis as a JSON-ready dict: polygon summary, counts, grasps in order."""
+    polygon = analysis.polygon
+    counts = analysis.counts()
+    return {
+        "exactcap": __version__,
+        "polygon": {
+            "name": polygon.name,
+            "vertices": len(polygon),
+            "orientation": polygon.orientation.value,
+            "reflex_vertices": list(polygon.reflex_vertices),
+            "merged_vertices": list(polygon.merged_vertices),
+        },
+        "counts": {
+            kind.value: {str(int(t)): count for t, count in by_type.items()}
+            for kind, by_type in counts.items()
+        },
+        "grasps": [grasp_document(grasp) for grasp in analysis.grasps],
+    }
+
+
+def dumps(document: Any) -> str:
+    """Deterministic JSON text (two-space indent, insertion key order, trailing newline)."""
+    return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False) + "\n"

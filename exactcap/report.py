@@ -1,0 +1,105 @@
+"""The human-readable report of an analysis: aligned plain-text tables.
+
+Exact values are printed exactly; floats (correctly rounded from them) to 10 significant
+digits. The order is the analysis order, so the text is deterministic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from exactcap.analysis import Analysis
+from exactcap.grasps import EdgeFeature, Feature, Grasp
+from exactcap.polygon import Point
+from exactcap.radicals import nearest_float_sqrt
+from exactcap.rationals import format_point, format_rational
+
+__all__ = ["render_report"]
+
+
+def _feature(feature: Feature) -> str:
+    return f"{'e' if isinstance(feature, EdgeFeature) else 'v'}{feature.index}"
+
+
+def _float(value: float) -> str:
+    return f"{value:.10g}"
+
+
+def _segment(segment: tuple[Point, Point]) -> str:
+    return f"{format_point(*segment[0])}-{format_point(*segment[1])}"
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
+    widths = [max(len(cell) for cell in column) for column in zip(header, *rows, strict=True)]
+    return [
+        "  "
+        + "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
+        for row in (header, *rows)
+    ]
+
+
+def _where(grasp: Grasp) -> str:
+    if grasp.fingers is not None:
+        return ", ".join(format_point(*finger) for finger in grasp.fingers)
+    assert grasp.family is not None
+    return " | ".join(_segment(segment) for segment in grasp.family)
+
+
+def render_report(analysis: Analysis) -> str:
+    """The text report: a header line, the ranked table, the other grasps, the counts."""
+    polygon = analysis.polygon
+    reflex = ", ".join(str(i) for i in polygon.reflex_vertices) or "none"
+    lines = [
+        f"{polygon.name or 'polygon'}: {len(polygon)} vertices, {polygon.orientation.value}, "
+        f"reflex vertices: {reflex}"
+    ]
+    if polygon.merged_vertices:
+        merged = ", ".join(str(i) for i in polygon.merged_vertices)
+        lines.append(f"merged straight vertices: {merged}")
+    lines.append("")
+    ranked = analysis.ranked
+    if ranked:
+        lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
+        rows = []
+        for rank, grasp in enumerate(ranked, start=1):
+            interval = grasp.interval
+            assert interval is not None
+            rows.append(
+                [
+                    str(rank),
+                    str(int(grasp.type)),
+                    ", ".join(_feature(f) for f in grasp.features),
+                    _where(grasp),
+                    _float(interval.lo),
+                    _float(interval.hi),
+                    _float(interval.width),
+                    format_rational(interval.lo_squared),
+                    format_rational(interval.hi_squared),
+                ]
+            )
+        header = ["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"]
+        lines += _table(header, rows)
+    else:
+        lines.append("No immobilizing squeezing grasp (type 1 or 2).")
+    others = [grasp for grasp in analysis.grasps if grasp.interval is None]
+    if others:
+        lines += ["", "Other equilibrium grasps:"]
+        rows = [
+            [
+                str(int(grasp.type)),
+                grasp.kind.value,
+                "yes" if grasp.immobilizing else "no",
+                ", ".join(_feature(f) for f in grasp.features),
+                _where(grasp),
+                _float(nearest_float_sqrt(grasp.distance_squared)),
+                format_rational(grasp.distance_squared),
+            ]
+            for grasp in others
+        ]
+        header = ["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"]
+        lines += _table(header, rows)
+    lines.append("")
+    for kind, by_type in analysis.counts().items():
+        counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
+        lines.append(f"{kind.value}: {counts}")
+    return "\n".join(lines) + "\n"
