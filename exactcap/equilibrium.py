@@ -66,7 +66,7 @@ def vertex_edge_equilibrium(ring: Ring, m: int, j: int) -> GraspKind | None:
     Edges incident to ``m`` (``j == m`` or ``j == m - 1``) never qualify: the foot of the
     perpendicular from ``m`` on them is ``m`` itself, an end of the edge.
     """
-    size = len(ring)
+    size = len(ring.xs)
     if j == m or (j + 1) % size == m:
         return None
     ax, ay = ring.xs[j], ring.ys[j]
@@ -89,7 +89,7 @@ def vertex_edge_equilibrium(ring: Ring, m: int, j: int) -> GraspKind | None:
 
 def edge_edge_equilibrium(ring: Ring, a: int, b: int) -> GraspKind | None:
     """The kind of strict equilibrium family with fingers on edges ``a != b``, if any."""
-    size = len(ring)
+    size = len(ring.xs)
     ax, ay = ring.xs[a], ring.ys[a]
     dx, dy = ring.xs[(a + 1) % size] - ax, ring.ys[(a + 1) % size] - ay
     bx, by = ring.xs[b], ring.ys[b]

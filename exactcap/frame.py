@@ -43,8 +43,12 @@ class IntegerFrame:
 
     def coordinate(self, value: Fraction | int) -> Fraction:
         """The user's rational for a frame coordinate (a length, or a frame-unit rational)."""
-        return Fraction(value) / self.scale
+        if isinstance(value, int):
+            return Fraction(value, self.scale)
+        return Fraction(value.numerator, value.denominator * self.scale)
 
     def squared_length(self, value: Fraction | int) -> Fraction:
         """The user's rational for a squared length measured in the frame."""
-        return Fraction(value) / (self.scale * self.scale)
+        if isinstance(value, int):
+            return Fraction(value, self.scale * self.scale)
+        return Fraction(value.numerator, value.denominator * self.scale * self.scale)

@@ -150,7 +150,7 @@ def find_grasps(
 
 
 def _vertex_vertex_grasps(ring: Ring) -> Iterator[Grasp]:
-    size = len(ring)
+    size = len(ring.xs)
     reflex, user = ring.reflex, ring.user_vertex
     for m in range(size):
         for n in range(m + 1, size):
@@ -183,7 +183,7 @@ def _vertex_vertex_grasps(ring: Ring) -> Iterator[Grasp]:
 
 
 def _vertex_edge_grasps(ring: Ring) -> Iterator[Grasp]:
-    size = len(ring)
+    size = len(ring.xs)
     xs, ys = ring.xs, ring.ys
     for m in range(size):
         for j in range(size):
@@ -219,7 +219,7 @@ def _primitive_direction(dx: int, dy: int) -> tuple[int, int]:
 
 
 def _edge_edge_grasps(ring: Ring) -> Iterator[Grasp]:
-    size = len(ring)
+    size = len(ring.xs)
     xs, ys = ring.xs, ring.ys
     by_direction: defaultdict[tuple[int, int], list[int]] = defaultdict(list)
     for edge in range(size):
@@ -238,7 +238,7 @@ def _edge_edge_grasps(ring: Ring) -> Iterator[Grasp]:
 
 def _parallel_family(ring: Ring, a: int, b: int, kind: GraspKind) -> Grasp:
     """The type-3 family on antiparallel ring edges ``a`` and ``b`` (overlap known positive)."""
-    size = len(ring)
+    size = len(ring.xs)
     xs, ys = ring.xs, ring.ys
     ax, ay = xs[a], ys[a]
     dx, dy = xs[(a + 1) % size] - ax, ys[(a + 1) % size] - ay

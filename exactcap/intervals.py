@@ -81,13 +81,15 @@ class CapturingInterval:
         return nearest_float_sqrt_difference(self.hi_squared, self.lo_squared)
 
 
-_Candidate = tuple[RatioPair, DStarWitness]
+# A candidate for D*^2: (squared distance, endpoint, ray apex, ray through, line edge, at apex),
+# ring indices; the witness object is built only for the winner.
+_Candidate = tuple[RatioPair, int, int, int, int, bool]
 
 
 def _ray_candidates(ring: Ring, endpoint: int, apex: int) -> list[_Candidate]:
     """Squared distances from ring vertex ``endpoint`` to both rays of ring vertex ``apex``."""
-    size = len(ring)
-    xs, ys, user = ring.xs, ring.ys, ring.user_vertex
+    size = len(ring.xs)
+    xs, ys = ring.xs, ring.ys
     found = []
     for through in ((apex - 1) % size, (apex + 1) % size):
         nearest = squared_distance_to_ray(
@@ -98,32 +100,38 @@ def _ray_candidates(ring: Ring, endpoint: int, apex: int) -> list[_Candidate]:
             xs[through] - xs[apex],
             ys[through] - ys[apex],
         )
-        witness = DStarWitness(
-            user[endpoint],
-            (user[apex], user[through]),
-            None,
-            "apex" if nearest.at_apex else "perpendicular",
-        )
-        found.append((nearest.squared, witness))
+        found.append((nearest.squared, endpoint, apex, through, -1, nearest.at_apex))
     return found
 
 
-def _smallest(candidates: list[_Candidate]) -> _Candidate:
-    """The first candidate of least squared distance (candidates come in a fixed order)."""
+def _interval_of_smallest(
+    ring: Ring, lo_squared: Fraction, candidates: list[_Candidate], line_edge: int = -1
+) -> CapturingInterval:
+    """The interval whose ``D*^2`` is the first least candidate (candidates in fixed order)."""
     best = candidates[0]
     for candidate in candidates[1:]:
         if candidate[0].less_than(best[0]):
             best = candidate
-    return best
-
-
-def _checked(ring: Ring, lo_squared: Fraction, best: _Candidate) -> CapturingInterval:
-    hi_squared = best[0].to_fraction(ring.frame.scale**2)
-    if hi_squared <= lo_squared:
+    squared, endpoint, apex, through, _, at_apex = best
+    hi_squared = squared.to_fraction(ring.frame.scale**2)
+    # Both are over scale**2, so compare the frame values by cross-multiplication.
+    lo_numerator, lo_denominator = lo_squared.numerator, lo_squared.denominator
+    hi_numerator, hi_denominator = hi_squared.numerator, hi_squared.denominator
+    if hi_numerator * lo_denominator <= lo_numerator * hi_denominator:
         raise InvariantError(
             f"D*^2 = {hi_squared} <= |mn|^2 = {lo_squared}: contradicts Lemma 1 (a bug)"
         )
-    return CapturingInterval(lo_squared, hi_squared, best[1])
+    user = ring.user_vertex
+    if apex >= 0:
+        witness = DStarWitness(
+            user[endpoint],
+            (user[apex], user[through]),
+            None,
+            "apex" if at_apex else "perpendicular",
+        )
+    else:
+        witness = DStarWitness(user[endpoint], None, line_edge, "perpendicular")
+    return CapturingInterval(lo_squared, hi_squared, witness)
 
 
 def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:
@@ -133,7 +141,7 @@ def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:
     before and after in ring order, the ray before the ray after); the first least one is
     the witness.
     """
-    size = len(ring)
+    size = len(ring.xs)
     candidates: list[_Candidate] = []
     for endpoint in ((n - 1) % size, (n + 1) % size):
         candidates += _ray_candidates(ring, endpoint, m)
@@ -141,7 +149,7 @@ def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:
         candidates += _ray_candidates(ring, endpoint, n)
     dx, dy = ring.xs[n] - ring.xs[m], ring.ys[n] - ring.ys[m]
     lo_squared = ring.frame.squared_length(dx * dx + dy * dy)
-    return _checked(ring, lo_squared, _smallest(candidates))
+    return _interval_of_smallest(ring, lo_squared, candidates)
 
 
 def type2_interval(ring: Ring, m: int, j: int) -> CapturingInterval:
@@ -150,7 +158,7 @@ def type2_interval(ring: Ring, m: int, j: int) -> CapturingInterval:
     Candidates: edge j's ends a, b against M', then m's neighbours against the line of j.
     The line is named by the user edge of edge j's chain that holds the grasp's foot.
     """
-    size = len(ring)
+    size = len(ring.xs)
     xs, ys = ring.xs, ring.ys
     a, b = j, (j + 1) % size
     candidates: list[_Candidate] = []
@@ -160,8 +168,7 @@ def type2_interval(ring: Ring, m: int, j: int) -> CapturingInterval:
     line_edge = ring.user_edge_at(j, *foot_on_line(xs[m], ys[m], xs[a], ys[a], dx, dy))
     for neighbour in ((m - 1) % size, (m + 1) % size):
         squared = squared_distance_to_line(xs[neighbour], ys[neighbour], xs[a], ys[a], dx, dy)
-        witness = DStarWitness(ring.user_vertex[neighbour], None, line_edge, "perpendicular")
-        candidates.append((squared, witness))
+        candidates.append((squared, neighbour, -1, -1, j, False))
     lo_pair = squared_distance_to_line(xs[m], ys[m], xs[a], ys[a], dx, dy)
     lo_squared = lo_pair.to_fraction(ring.frame.scale**2)
-    return _checked(ring, lo_squared, _smallest(candidates))
+    return _interval_of_smallest(ring, lo_squared, candidates, line_edge)

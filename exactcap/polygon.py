@@ -54,10 +54,11 @@ class Ring:
 
     Ring vertex ``k`` is user vertex ``user_vertex[k]``; ring edge ``k`` (from ring vertex
     ``k`` to ``k + 1``) is the chain of user edges ``user_chain[k]`` (one edge unless
-    collinear vertices were merged; ``user_xs``/``user_ys`` hold every user vertex in frame
-    units, merged ones included). ``reflex[k]`` marks concave vertices. The cone of ring
+    collinear vertices were merged). ``reflex[k]`` marks concave vertices. The cone of ring
     vertex ``k`` is the open cone of its edges' inward normals, from ``cone_a[k]`` to
-    ``cone_b[k]`` counter-clockwise (:mod:`exactcap.predicates`).
+    ``cone_b[k]`` counter-clockwise (:mod:`exactcap.predicates`). ``user_xs``/``user_ys``
+    hold every user vertex in frame units, merged ones included, and ``points`` the ring's
+    vertices in the user's units.
     """
 
     frame: IntegerFrame
@@ -70,6 +71,7 @@ class Ring:
     cone_b: tuple[tuple[int, int], ...]
     user_xs: tuple[int, ...]
     user_ys: tuple[int, ...]
+    points: tuple[Point, ...]
 
     @classmethod
     def counterclockwise(
@@ -110,6 +112,7 @@ class Ring:
             tuple(cone_b),
             tuple(user_xs),
             tuple(user_ys),
+            tuple((frame.coordinate(x), frame.coordinate(y)) for x, y in zip(xs, ys, strict=True)),
         )
 
     def __len__(self) -> int:
@@ -117,8 +120,7 @@ class Ring:
 
     def point(self, k: int) -> Point:
         """The user's coordinates of ring vertex ``k``."""
-        scale = self.frame.scale
-        return (Fraction(self.xs[k], scale), Fraction(self.ys[k], scale))
+        return self.points[k]
 
     def user_point(self, x: Fraction, y: Fraction) -> Point:
         """The user's coordinates of a point given in frame units."""

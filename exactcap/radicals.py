@@ -32,8 +32,6 @@ __all__ = [
 ]
 
 _UNIT_ROUNDOFF = 2.0**-53
-_FLOAT_SAFE_MIN = Fraction(2) ** -1000
-_FLOAT_SAFE_MAX = Fraction(2) ** 1000
 
 
 def sign(value: Fraction | int) -> int:
@@ -103,7 +101,7 @@ def nearest_float(value: Fraction) -> float:
     try:
         return value.numerator / value.denominator  # CPython's int true division rounds correctly
     except OverflowError:
-        return math.copysign(math.inf, value)
+        return math.inf if value > 0 else -math.inf
 
 
 def _scaled_sqrt_bounds(value: Fraction, bits: int) -> tuple[int, int]:
@@ -154,11 +152,12 @@ def sqrt_difference_enclosure(high: Fraction, low: Fraction) -> tuple[float, flo
     error at most ``u``, its rounded square root at most ``u/2 + u + u**2/2 < 2u``, and the
     rounded difference adds ``u |s_h - s_l|``; the returned half-width ``4.5 u (s_h + s_l)``
     (pushed outwards by one ulp) covers all of it. ``None`` when ``high`` or ``low`` is
-    nonzero and outside ``[2**-1000, 2**1000]``, where floats could overflow or lose
-    relative precision.
+    nonzero and its numerator and denominator differ by more than 990 bits (outside about
+    ``[2**-991, 2**991]``), where floats could overflow or lose relative precision.
     """
     for value in (high, low):
-        if value != 0 and not (_FLOAT_SAFE_MIN <= value <= _FLOAT_SAFE_MAX):
+        # Safe when 2**-990 < value < 2**990, judged from bit lengths (no Fraction compare).
+        if value and abs(value.numerator.bit_length() - value.denominator.bit_length()) > 990:
             return None
     root_high = math.sqrt(high.numerator / high.denominator)
     root_low = math.sqrt(low.numerator / low.denominator)

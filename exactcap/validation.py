@@ -28,6 +28,7 @@ __all__ = [
     "IntersectionKind",
     "all_collinear",
     "degenerate_corners",
+    "describe_meeting",
     "find_intersection",
     "find_intersection_brute_force",
     "repeated_vertex",

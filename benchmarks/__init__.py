@@ -1,0 +1,1 @@
+"""Benchmark scripts: each prints numbers and ratios; none asserts a timing."""

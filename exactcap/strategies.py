@@ -1,0 +1,268 @@
+"""Hypothesis strategies that generate valid simple polygons with exact coordinates.
+
+Requires hypothesis (``pip install 'exactcap[fuzz]'``). Every strategy yields vertex lists
+(lists of ``(Fraction, Fraction)`` pairs) that :class:`exactcap.Polygon` accepts: at least
+three vertices, no repeated vertex, no straight or doubling-back corner, no
+self-intersection. Arguments are validated eagerly, when the strategy is built.
+
+Families:
+
+* :func:`star_polygons`: integer points sorted by angle about the origin (every angular gap
+  below a half-turn, so the polygon is simple and star-shaped), optionally divided by a
+  common denominator. Generic positions, many concave vertices.
+* :func:`notched_rectangles`: a rectangle with a Lambda-notch in its bottom edge and a
+  V-notch in its top edge at random places and depths: the setting of the paper's type-1
+  and type-2 grasps, with exact ties (feet at edge ends, directions on cone rays) common.
+* :func:`simple_polygons`: general simple polygons (spirals, C-shapes, combs: shapes with
+  stretching grasps), untangled from random points by 2-opt moves.
+* :func:`staircase_polygons`: x-monotone rectilinear polygons on a small grid: many
+  parallel edges (type 3), and feet exactly at edge ends.
+
+Shrinking: each polygon is drawn from lists of small integers, which hypothesis shrinks
+towards fewer vertices and coordinates nearer zero; a shrunk example keeps its family.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Callable
+from fractions import Fraction
+from typing import Any
+
+try:
+    from hypothesis import strategies as st
+except ImportError as error:  # pragma: no cover - exercised only without hypothesis
+    raise ImportError(
+        "exactcap.strategies needs hypothesis: pip install 'exactcap[fuzz]'"
+    ) from error
+
+__all__ = ["notched_rectangles", "simple_polygons", "staircase_polygons", "star_polygons"]
+
+Vertices = list[tuple[Fraction, Fraction]]
+
+
+def _check_int(name: str, value: object, least: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{name} must be an int, not {type(value).__name__}")
+    if value < least:
+        raise ValueError(f"{name} must be at least {least}, got {value}")
+    return value
+
+
+def _half_plane(x: int, y: int) -> int:
+    """0 for angles in [0, pi), 1 for [pi, 2 pi): the first key of an exact angular sort."""
+    return 0 if (y > 0 or (y == 0 and x > 0)) else 1
+
+
+def _angle_sorted(points: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Distinct nonzero points by angle about the origin, keeping the farthest of each ray.
+
+    Exact: half-plane first, then the sign of the cross product within a half-plane.
+    """
+    best: dict[tuple[int, int], tuple[int, int]] = {}
+    for x, y in points:
+        if x == 0 and y == 0:
+            continue
+        divisor = math.gcd(x, y)
+        ray = (x // divisor, y // divisor)
+        kept = best.get(ray)
+        if kept is None or x * x + y * y > kept[0] ** 2 + kept[1] ** 2:
+            best[ray] = (x, y)
+
+    def before(a: tuple[int, int], b: tuple[int, int]) -> int:
+        halves = _half_plane(*a) - _half_plane(*b)
+        if halves:
+            return halves
+        return -1 if a[0] * b[1] - a[1] * b[0] > 0 else 1
+
+    return sorted(best.values(), key=functools.cmp_to_key(before))
+
+
+def _without_straight_corners(points: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Drop vertices collinear with their neighbours until none is left (or < 3 remain)."""
+    changed = True
+    while changed and len(points) >= 3:
+        changed = False
+        for i in range(len(points)):
+            (ax, ay), (bx, by), (cx, cy) = points[i - 1], points[i], points[(i + 1) % len(points)]
+            if (bx - ax) * (cy - by) - (by - ay) * (cx - bx) == 0:
+                del points[i]
+                changed = True
+                break
+    return points
+
+
+def _gaps_below_half_turn(points: list[tuple[int, int]]) -> bool:
+    """Whether every consecutive pair (cyclically) turns counter-clockwise by less than pi."""
+    return all(
+        points[i - 1][0] * points[i][1] - points[i - 1][1] * points[i][0] > 0
+        for i in range(len(points))
+    )
+
+
+def _scaled(points: list[tuple[int, int]], denominator: int) -> Vertices:
+    return [(Fraction(x, denominator), Fraction(y, denominator)) for x, y in points]
+
+
+def star_polygons(
+    *, min_vertices: int = 3, max_vertices: int = 16, bound: int = 30, max_denominator: int = 1
+) -> st.SearchStrategy[Vertices]:
+    """Simple star-shaped polygons with coordinates ``k / q``.
+
+    ``|k| <= bound`` and ``1 <= q <= max_denominator``; between ``min_vertices`` and
+    ``max_vertices`` points are drawn, fewer remain when some share a ray or line up.
+    """
+    _check_int("min_vertices", min_vertices, 3)
+    _check_int("max_vertices", max_vertices, min_vertices)
+    _check_int("bound", bound, 2)
+    _check_int("max_denominator", max_denominator, 1)
+    coordinate = st.integers(-bound, bound)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        raw = draw(
+            st.lists(
+                st.tuples(coordinate, coordinate),
+                min_size=min_vertices,
+                max_size=max_vertices,
+                unique=True,
+            )
+        )
+        points = _without_straight_corners(_angle_sorted(raw))
+        if len(points) < 3 or not _gaps_below_half_turn(points):
+            # Fall back to a triangle around the origin so that the example is never lost.
+            points = [(bound, 0), (-1, bound), (-1, -bound)]
+        denominator = draw(st.integers(1, max_denominator))
+        return _scaled(points, denominator)
+
+    return build()
+
+
+def notched_rectangles(
+    *, width: int = 10, height: int = 6, max_denominator: int = 4
+) -> st.SearchStrategy[Vertices]:
+    """The rectangle ``[0, width] x [0, height]`` with a Lambda-notch below and a V-notch above.
+
+    Each notch is a triangle cut into the edge: base ``[x0, x1]`` on the edge and apex at
+    ``(xa, depth)`` from it, with coordinates multiples of ``1 / max_denominator``.
+    """
+    _check_int("width", width, 2)
+    _check_int("height", height, 2)
+    _check_int("max_denominator", max_denominator, 1)
+    q = max_denominator
+    x_steps = st.integers(1, width * q - 1)
+    depth = st.integers(1, (height * q) // 2 - 1) if height * q >= 4 else st.just(1)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        def notch() -> tuple[int, int, int, int]:
+            x0, x1 = sorted(draw(st.lists(x_steps, min_size=2, max_size=2, unique=True)))
+            apex_x = draw(st.integers(x0 - (x1 - x0), x1 + (x1 - x0)))
+            return x0, x1, apex_x, draw(depth)
+
+        b0, b1, bax, bdepth = notch()
+        t0, t1, tax, tdepth = notch()
+        w, h = width * q, height * q
+        bottom = [(0, 0), (b0, 0), (bax, bdepth), (b1, 0), (w, 0)]
+        top = [(w, h), (t1, h), (tax, h - tdepth), (t0, h), (0, h)]
+        points = _without_straight_corners(bottom + top)
+        return _scaled(points, q)
+
+    return build().filter(_valid)
+
+
+def staircase_polygons(*, max_steps: int = 6, max_height: int = 6) -> st.SearchStrategy[Vertices]:
+    """x-monotone rectilinear polygons: a flat bottom and a staircase of integer heights."""
+    _check_int("max_steps", max_steps, 1)
+    _check_int("max_height", max_height, 1)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        widths = draw(st.lists(st.integers(1, 3), min_size=1, max_size=max_steps))
+        heights = draw(
+            st.lists(st.integers(1, max_height), min_size=len(widths), max_size=len(widths))
+        )
+        top: list[tuple[int, int]] = []
+        x = 0
+        for w, h in zip(widths, heights, strict=True):
+            top += [(x, h), (x + w, h)]
+            x += w
+        points = [(0, 0), (x, 0), *reversed(top)]
+        points = _without_straight_corners(list(dict.fromkeys(points)))
+        return _scaled(points, 1)
+
+    return build().filter(_valid)
+
+
+def simple_polygons(
+    *, min_vertices: int = 4, max_vertices: int = 10, bound: int = 12
+) -> st.SearchStrategy[Vertices]:
+    """General simple polygons on the integer grid ``[-bound, bound]**2``.
+
+    Random distinct points are joined in the drawn order, then 2-opt moves (reversing the
+    path between two crossing edges, which shortens the tour) untangle them; examples that
+    stay tangled after a bounded number of moves, or have degenerate corners, are filtered.
+    """
+    _check_int("min_vertices", min_vertices, 3)
+    _check_int("max_vertices", max_vertices, min_vertices)
+    _check_int("bound", bound, 2)
+    coordinate = st.integers(-bound, bound)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        points = draw(
+            st.lists(
+                st.tuples(coordinate, coordinate),
+                min_size=min_vertices,
+                max_size=max_vertices,
+                unique=True,
+            )
+        )
+        for _ in range(10 * len(points) ** 2):
+            crossing = _first_crossing(points)
+            if crossing is None:
+                break
+            i, j = crossing
+            points[i + 1 : j + 1] = reversed(points[i + 1 : j + 1])
+        return _scaled(_without_straight_corners(points), 1)
+
+    return build().filter(_valid)
+
+
+def _first_crossing(points: list[tuple[int, int]]) -> tuple[int, int] | None:
+    """The first pair ``i < j`` of non-adjacent edges of the closed path that meet."""
+    n = len(points)
+
+    def orient(a: tuple[int, int], b: tuple[int, int], c: tuple[int, int]) -> int:
+        value = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        return (value > 0) - (value < 0)
+
+    def on(a: tuple[int, int], b: tuple[int, int], c: tuple[int, int]) -> bool:
+        return min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= c[1] <= max(
+            a[1], b[1]
+        )
+
+    for i in range(n):
+        for j in range(i + 2, n):
+            if i == 0 and j == n - 1:
+                continue
+            a, b, c, d = points[i], points[i + 1], points[j], points[(j + 1) % n]
+            o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+            if (o1 * o2 < 0 and o3 * o4 < 0) or any(
+                o == 0 and on(p, q, r)
+                for o, p, q, r in ((o1, a, b, c), (o2, a, b, d), (o3, c, d, a), (o4, c, d, b))
+            ):
+                return i, j
+    return None
+
+
+def _valid(vertices: Vertices) -> bool:
+    from exactcap.errors import PolygonError
+    from exactcap.polygon import Polygon
+
+    try:
+        Polygon(vertices)
+    except PolygonError:
+        return False
+    return True

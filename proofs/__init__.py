@@ -1,0 +1,8 @@
+"""Machine-checked (sympy) derivations of the facts exactcap's code relies on.
+
+Each module states its claims in its docstring and exposes ``verify(...)``, which checks
+every step and raises :class:`proofs.support.ProofFailure` naming the step that fails.
+The claimed right-hand sides are parameters with the true values as defaults, so the
+tests can pass altered claims and see the proof fail (``tests/test_proofs.py``).
+Run all of them with ``python -m proofs``.
+"""

@@ -1,0 +1,9 @@
+"""Run every machine-checked proof: ``python -m proofs``."""
+
+from __future__ import annotations
+
+from proofs import cone, convex_escape, dstar_bound, lemma1, type2_reduction
+
+for module in (cone, lemma1, type2_reduction, dstar_bound, convex_escape):
+    for step in module.verify():
+        print(f"{module.__name__}: {step}: checked")

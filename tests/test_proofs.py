@@ -1,0 +1,61 @@
+"""The machine-checked proofs hold, and each fails when its claim is altered."""
+
+from __future__ import annotations
+
+import pytest
+import sympy
+
+from proofs import cone, convex_escape, dstar_bound, lemma1, type2_reduction
+from proofs.support import ProofFailure, cross, dot, sub
+
+
+@pytest.mark.parametrize("module", [cone, lemma1, type2_reduction, dstar_bound, convex_escape])
+def test_proof_holds(module) -> None:
+    assert module.verify()
+
+
+def test_cone_fails_with_swapped_coefficients() -> None:
+    with pytest.raises(ProofFailure, match="w = alpha a \\+ beta b"):
+        cone.verify(alpha=lambda a, b, w: cross(a, w) / cross(a, b))
+
+
+def test_lemma1_fails_with_wrong_factor() -> None:
+    with pytest.raises(ProofFailure, match=r"\(m1 - m\)\.w"):
+        lemma1.verify(m1_factor=lambda alpha, beta: alpha)
+    with pytest.raises(ProofFailure, match=r"\(m2 - m\)\.w"):
+        lemma1.verify(m2_factor=lambda alpha, beta: -alpha)
+
+
+def test_lemma1_sign_step_fails_for_a_factor_of_unknown_sign() -> None:
+    # If the claimed coefficient were not known positive, the sign step cannot be proved.
+    with pytest.raises(ProofFailure):
+        lemma1.verify(m1_factor=lambda alpha, beta: beta - alpha)
+
+
+def test_type2_fails_with_wrong_foot() -> None:
+    with pytest.raises(ProofFailure, match="moment balance fixes the foot"):
+        type2_reduction.verify(foot=lambda m, a, d: dot(sub(m, a), d) / (2 * dot(d, d)))
+    with pytest.raises(ProofFailure, match="moment balance fixes the foot"):
+        type2_reduction.verify(foot=lambda m, a, d: cross(sub(m, a), d) / dot(d, d))
+
+
+def test_dstar_bound_fails_with_wrong_expansion() -> None:
+    with pytest.raises(ProofFailure, match="expansion"):
+        dstar_bound.verify(expansion=lambda n_i, y, m, n, w: dot(w, w) + dot(sub(n_i, n), w))
+
+
+def test_convex_escape_fails_with_wrong_identity() -> None:
+    with pytest.raises(ProofFailure, match="Binet-Cauchy"):
+        convex_escape.verify(
+            binet=lambda t, nu1, nu2: sympy.Integer(2) * dot(t, t) * cross(nu1, nu2)
+        )
+
+
+def test_proofs_run_as_a_module() -> None:
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "proofs"], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.count("checked") == 10
