@@ -1,9 +1,12 @@
 """The ``exactcap`` command-line tool.
 
 ``exactcap analyse POLYGON.json [--json]`` prints every equilibrium grasp of the polygon
-with the capturing intervals of the immobilizing squeezing ones. Exit status: 0 on
-success, 2 on bad input or usage (one line on stderr, no traceback), 3 on an internal
-error (a bug; set ``EXACTCAP_DEBUG=1`` for the traceback).
+with the capturing intervals of the immobilizing squeezing ones. ``exactcap check
+POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.checker`).
+Exit status: 0 on success (for ``check``: every float decision certified), 1 when
+``check`` finds a fragile or wrong float decision, 2 on bad input or usage (one line on
+stderr, no traceback), 3 on an internal error (a bug; set ``EXACTCAP_DEBUG=1`` for the
+traceback).
 """
 
 from __future__ import annotations
@@ -64,7 +67,49 @@ def _parser() -> argparse.ArgumentParser:
         default="immobilizing",
         help="which stretching grasps to report (default: the immobilizing type 1)",
     )
+    check_parser = commands.add_parser(
+        "check",
+        help="compare the float twin with the exact core and certify every float decision",
+        description=(
+            "Run the exact analysis and its float64 twin (on the nearest doubles of the "
+            "coordinates) and report every disagreement, the errors of the twin's intervals "
+            "and rankings, and for each grasp whether the float answer is certified, fragile "
+            "or wrong. Exit status 0 when every float decision is certified, 1 otherwise."
+        ),
+    )
+    check_parser.add_argument("polygon", help="polygon file")
+    check_parser.add_argument("--json", action="store_true", help="machine-readable output")
+    check_parser.add_argument(
+        "--eps", type=float, default=0.0, help="the twin's tolerance for strict tests (default 0)"
+    )
+    check_parser.add_argument("--merge-collinear", action="store_true")
+    check_parser.add_argument(
+        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+    )
+    check_parser.add_argument(
+        "--max-listed", type=int, default=20, help="how many uncertified candidates to list"
+    )
     return parser
+
+
+def _run_check(arguments: argparse.Namespace) -> int:
+    from exactcap.check_report import check_document, render_check
+    from exactcap.checker import check
+
+    if not (arguments.eps >= 0 and arguments.eps != float("inf")):
+        raise InputError(f"--eps must be a finite number >= 0, got {arguments.eps}")
+    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    report = check(
+        polygon,
+        eps=arguments.eps,
+        include_stretching=arguments.stretching,
+        max_listed=arguments.max_listed,
+    )
+    if arguments.json:
+        sys.stdout.write(dumps(check_document(report)))
+    else:
+        sys.stdout.write(render_check(report))
+    return report.exit_code
 
 
 def _run_analyse(arguments: argparse.Namespace) -> int:
@@ -80,8 +125,9 @@ def _run_analyse(arguments: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     arguments = _parser().parse_args(argv)
+    runners = {"analyse": _run_analyse, "analyze": _run_analyse, "check": _run_check}
     try:
-        return _run_analyse(arguments)
+        return runners[arguments.command](arguments)
     except InputError as error:
         print(f"exactcap: error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -37,7 +37,18 @@ except ImportError as error:  # pragma: no cover - exercised only without hypoth
         "exactcap.strategies needs hypothesis: pip install 'exactcap[fuzz]'"
     ) from error
 
-__all__ = ["notched_rectangles", "simple_polygons", "staircase_polygons", "star_polygons"]
+__all__ = [
+    "collinear_decimal_polygons",
+    "cone_ray_polygons",
+    "feet_at_edge_ends",
+    "kettner_polygons",
+    "near_degenerate_polygons",
+    "notched_rectangles",
+    "scaled_polygons",
+    "simple_polygons",
+    "staircase_polygons",
+    "star_polygons",
+]
 
 Vertices = list[tuple[Fraction, Fraction]]
 
@@ -139,37 +150,243 @@ def star_polygons(
     return build()
 
 
+def _denominator(
+    draw: Callable[[st.SearchStrategy[Any]], Any],
+    max_denominator: int,
+    decimal_places: tuple[int, int] | None,
+) -> int:
+    if decimal_places is not None:
+        return int(10 ** draw(st.integers(decimal_places[0], decimal_places[1])))
+    return max_denominator
+
+
+def _check_places(decimal_places: tuple[int, int] | None) -> None:
+    if decimal_places is None:
+        return
+    low, high = decimal_places
+    _check_int("decimal_places[0]", low, 0)
+    _check_int("decimal_places[1]", high, low)
+
+
 def notched_rectangles(
-    *, width: int = 10, height: int = 6, max_denominator: int = 4
+    *,
+    width: int = 10,
+    height: int = 6,
+    max_denominator: int = 4,
+    decimal_places: tuple[int, int] | None = None,
+    mirrored: bool | None = None,
 ) -> st.SearchStrategy[Vertices]:
     """The rectangle ``[0, width] x [0, height]`` with a Lambda-notch below and a V-notch above.
 
-    Each notch is a triangle cut into the edge: base ``[x0, x1]`` on the edge and apex at
-    ``(xa, depth)`` from it, with coordinates multiples of ``1 / max_denominator``.
+    Each notch is a triangle cut into its edge: base ``[x0, x1]`` on the edge and apex at
+    depth ``depth``. Coordinates are multiples of ``1 / max_denominator``, or, with
+    ``decimal_places=(lo, hi)``, decimals with ``lo`` to ``hi`` digits after the point (the
+    family where binary floats misjudge exact ties). ``mirrored=True`` places the V-notch
+    straight above the Lambda-notch (same base), which makes exact alignments of cone
+    rays, parallel edges and feet at edge ends common; ``None`` draws it either way.
+    Shrinks towards narrow notches near the left, shallow depths, fewer digits.
     """
     _check_int("width", width, 2)
     _check_int("height", height, 2)
     _check_int("max_denominator", max_denominator, 1)
-    q = max_denominator
-    x_steps = st.integers(1, width * q - 1)
-    depth = st.integers(1, (height * q) // 2 - 1) if height * q >= 4 else st.just(1)
+    _check_places(decimal_places)
 
     @st.composite
     def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        q = _denominator(draw, max_denominator, decimal_places)
+        w, h = width * q, height * q
+        x_steps = st.integers(1, w - 1)
+        depth = st.integers(1, max(1, h // 2 - 1))
+
         def notch() -> tuple[int, int, int, int]:
             x0, x1 = sorted(draw(st.lists(x_steps, min_size=2, max_size=2, unique=True)))
             apex_x = draw(st.integers(x0 - (x1 - x0), x1 + (x1 - x0)))
             return x0, x1, apex_x, draw(depth)
 
         b0, b1, bax, bdepth = notch()
-        t0, t1, tax, tdepth = notch()
-        w, h = width * q, height * q
+        same = draw(st.booleans()) if mirrored is None else mirrored
+        t0, t1, tax, tdepth = (b0, b1, bax, draw(depth)) if same else notch()
         bottom = [(0, 0), (b0, 0), (bax, bdepth), (b1, 0), (w, 0)]
         top = [(w, h), (t1, h), (tax, h - tdepth), (t0, h), (0, h)]
-        points = _without_straight_corners(bottom + top)
-        return _scaled(points, q)
+        return _scaled(_without_straight_corners(bottom + top), q)
 
     return build().filter(_valid)
+
+
+def cone_ray_polygons(
+    *, decimal_places: tuple[int, int] = (1, 3), offset: str = "either"
+) -> st.SearchStrategy[Vertices]:
+    """A concave vertex exactly on (or one ulp off) a bounding ray of another's cone.
+
+    A rectangle ``[0, 10] x [0, 6]`` with a Lambda-notch of apex ``m`` below and a narrow,
+    deep V-notch above whose apex ``n`` is ``m + t * nu`` for an inward normal ``nu`` of one
+    of ``m``'s edges: the direction ``n - m`` lies exactly on a bounding ray of ``m``'s cone,
+    the boundary case of a type-1 grasp. With ``offset="ulp"`` the apex's x-coordinate is
+    moved to the next double up or down (exactly that double), so the exact answer is
+    decided by one ulp; ``"exact"`` keeps the tie, ``"either"`` draws. Coordinates are
+    decimals with ``decimal_places`` digits. Shrinks towards fewer digits and small notches.
+    """
+    _check_places(decimal_places)
+    if offset not in ("exact", "ulp", "either"):
+        raise ValueError(f"offset must be 'exact', 'ulp' or 'either', not {offset!r}")
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        q = 10 ** draw(st.integers(*decimal_places))
+        w, h = 10 * q, 6 * q
+        b0 = draw(st.integers(q, 4 * q))
+        half = draw(st.integers(1, q))
+        apex_x, depth = b0 + half, draw(st.integers(1, max(1, q)))
+        b1 = apex_x + half
+        left_ray = draw(st.booleans())
+        # Inward normal of the edge into m (from (b0, 0)) or out of m (to (b1, 0)).
+        nu = (-depth, apex_x - b0) if left_ray else (depth, b1 - apex_x)
+        steps = draw(st.integers(1, 20))
+        t = Fraction(steps, 4 * q)
+        n = (apex_x + t * nu[0], depth + t * nu[1])
+        if not (depth < n[1] < h - 1 and q < n[0] < w - q):
+            n = (Fraction(apex_x), Fraction(h - q))
+        spread = Fraction(draw(st.integers(1, q)), 4)
+        vertices = [
+            (Fraction(0), Fraction(0)), (Fraction(b0), Fraction(0)),
+            (Fraction(apex_x), Fraction(depth)), (Fraction(b1), Fraction(0)),
+            (Fraction(w), Fraction(0)), (Fraction(w), Fraction(h)),
+            (n[0] + spread, Fraction(h)), n, (n[0] - spread, Fraction(h)),
+            (Fraction(0), Fraction(h)),
+        ]  # fmt: skip
+        vertices = [(x / q, y / q) for x, y in vertices]
+        mode = draw(st.sampled_from(["exact", "ulp"])) if offset == "either" else offset
+        if mode == "ulp":
+            x, y = vertices[7]
+            direction = draw(st.sampled_from([math.inf, -math.inf]))
+            vertices[7] = (Fraction(math.nextafter(float(x), direction)), y)
+        return vertices
+
+    return build().filter(_valid)
+
+
+def feet_at_edge_ends(*, decimal_places: tuple[int, int] = (1, 2)) -> st.SearchStrategy[Vertices]:
+    """A concave vertex whose perpendicular foot falls exactly on an end of another edge.
+
+    A Lambda-notch of apex ``m`` in the bottom of ``[0, 10] x [0, 6]``, and a roof vertex
+    ``E = (e, 6)`` whose next roof edge runs from ``F = E + s * perp(E - m)`` to ``E``: the
+    foot of ``m`` on that edge is ``E`` itself, the boundary case of type 2. Decimals with
+    ``decimal_places`` digits. Shrinks towards fewer digits and a small roof kink.
+    """
+    _check_places(decimal_places)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        q = 10 ** draw(st.integers(*decimal_places))
+        w, h = 10 * q, 6 * q
+        b0 = draw(st.integers(q, 4 * q))
+        apex_x, depth = b0 + draw(st.integers(1, q)), draw(st.integers(1, max(1, q)))
+        b1 = 2 * apex_x - b0
+        e = draw(st.integers(2 * q, 8 * q).filter(lambda v: v != apex_x))
+        p, r = e - apex_x, h - depth  # E - m
+        s = Fraction(draw(st.integers(1, 8)), 8 * max(abs(p), r))
+        far = (e + s * r * 2 * q, h - s * p * 2 * q)  # F = E + s' (r, -p), to the right of E
+        vertices = [
+            (0, 0), (b0, 0), (apex_x, depth), (b1, 0), (w, 0), (w, h), far, (e, h), (0, h),
+        ]  # fmt: skip
+        return [(Fraction(x) / q, Fraction(y) / q) for x, y in vertices]
+
+    return build().filter(_valid)
+
+
+def collinear_decimal_polygons(
+    *, decimal_places: tuple[int, int] = (1, 2)
+) -> st.SearchStrategy[Vertices]:
+    """A concave vertex exactly on the line of a non-adjacent edge, in decimal coordinates.
+
+    The Lambda-notch apex ``m`` of ``[0, 10] x [0, 6]`` lies exactly on the line through a
+    V-notch edge above it (the V apex is on the segment from the notch's base corner to
+    ``m``), so the side test of the pair is exactly zero, like the decimal triple
+    (0, 0), (0.7, 0.4), (2.1, 1.2) that binary floats call non-collinear. Shrinks towards
+    fewer digits.
+    """
+    _check_places(decimal_places)
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        q = 10 ** draw(st.integers(*decimal_places))
+        w, h = 10 * q, 6 * q
+        b0 = draw(st.integers(q, 4 * q))
+        apex_x, depth = b0 + draw(st.integers(1, 2 * q)), draw(st.integers(1, 2 * q))
+        b1 = apex_x + draw(st.integers(1, 2 * q))
+        t0 = draw(st.integers(q, 9 * q))
+        lam = Fraction(draw(st.integers(1, 9)), 10)  # V apex on [(t0, h), m]
+        v_apex = (t0 + lam * (apex_x - t0), h + lam * (depth - h))
+        t1 = t0 + draw(st.integers(1, 2 * q)) * (1 if v_apex[0] >= t0 else -1)
+        top_corners = sorted([t0, t1], reverse=True)
+        vertices = [
+            (0, 0), (b0, 0), (apex_x, depth), (b1, 0), (w, 0), (w, h),
+            (top_corners[0], h), v_apex, (top_corners[1], h), (0, h),
+        ]  # fmt: skip
+        return [(Fraction(x) / q, Fraction(y) / q) for x, y in vertices]
+
+    return build().filter(_valid)
+
+
+def kettner_polygons() -> st.SearchStrategy[Vertices]:
+    """Kettner et al.'s classroom example as a polygon: a nearly straight vertex.
+
+    ``p = (0.5 + i u, 0.5 + j u)`` with ``u = 2**-53`` (one ulp of 0.5) and ``0 <= i, j < 256``,
+    then ``q = (12, 12)`` and ``r = (24, 24)``, closed by ``(0, 30)`` and ``(-5, 5)``. The turn at
+    ``q`` is ``orientation(p, q, r)``, which floats get wrong on much of that grid. Every
+    coordinate is a double, so the twin sees the exact input. Exactly collinear choices
+    (a straight vertex) are filtered. Shrinks towards ``i = j = 0``.
+    """
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        i, j = draw(st.integers(0, 255)), draw(st.integers(0, 255))
+        ulp = Fraction(1, 2**53)
+        p = (Fraction(1, 2) + i * ulp, Fraction(1, 2) + j * ulp)
+        rest = [(12, 12), (24, 24), (0, 30), (-5, 5)]
+        return [p, *((Fraction(x), Fraction(y)) for x, y in rest)]
+
+    return build().filter(_valid)
+
+
+def scaled_polygons(
+    base: st.SearchStrategy[Vertices] | None = None,
+    *,
+    min_exponent: int = -330,
+    max_exponent: int = 330,
+    radix: int = 10,
+) -> st.SearchStrategy[Vertices]:
+    """Polygons from ``base`` (default :func:`star_polygons`) scaled by ``radix**k``.
+
+    With ``k`` up to a few hundred the coordinates, and more so their products, leave the
+    range of doubles: overflow to infinity, underflow to zero and subnormals. Exact
+    arithmetic is unaffected (results scale by ``radix**k`` and ``radix**2k``). Shrinks
+    towards ``k = 0`` and the base strategy's own shrinking.
+    """
+    if min_exponent > max_exponent:
+        raise ValueError("min_exponent must not exceed max_exponent")
+    _check_int("radix", radix, 2)
+    source = star_polygons(max_vertices=10) if base is None else base
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        vertices = draw(source)
+        factor = Fraction(radix) ** draw(st.integers(min_exponent, max_exponent))
+        return [(x * factor, y * factor) for x, y in vertices]
+
+    return build()
+
+
+def near_degenerate_polygons() -> st.SearchStrategy[Vertices]:
+    """Any of the near-degenerate families above, with decimal coordinates where they apply."""
+    return st.one_of(
+        notched_rectangles(decimal_places=(1, 3)),
+        cone_ray_polygons(),
+        feet_at_edge_ends(),
+        collinear_decimal_polygons(),
+        kettner_polygons(),
+        scaled_polygons(),
+    )
 
 
 def staircase_polygons(*, max_steps: int = 6, max_height: int = 6) -> st.SearchStrategy[Vertices]:
