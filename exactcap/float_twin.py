@@ -496,7 +496,7 @@ def ray_candidate_forms(
 
 
 def line_candidate_forms(xs: Any, ys: Any, point: int, a: int, b: int) -> tuple[Form, Form]:
-    """``(cross, length2)``: the squared distance of ``point`` to line ``ab`` is cross**2/length2."""
+    """``(cross, length2)``: ``point``'s squared distance to line ``ab`` is cross**2 / length2."""
     d = edge_direction(xs, ys, a, b)
     return cross_form(d, difference(xs, ys, point, a)), dot_form(d, d)
 
