@@ -240,14 +240,34 @@ def _certified_signs(values: Any, bounds: Any, exact_eval: Any, inputs_exact: An
     return np.where(proven & np.isfinite(values), signs, _UNCERTIFIED).astype(np.int8)
 
 
-def _inputs_exact(decision: Decision) -> Any:
-    forms = (
-        (decision.first, decision.second) if isinstance(decision, FormDifference) else (decision,)
+def _inputs_exact(flags: Decision, floats: Decision) -> Any:
+    """Where the doubles a decision uses make its exact value that of the user's numbers.
+
+    ``flags`` is the decision built on per-coordinate exactness flags, ``floats`` on the
+    doubles. A product term qualifies when all four of its inputs are exact, or when one
+    factor is a difference of two exact, equal doubles: that factor is exactly zero in
+    both worlds, whatever the rounding of the other.
+    """
+    pairs = (
+        ((flags.first, floats.first), (flags.second, floats.second))
+        if isinstance(flags, FormDifference) and isinstance(floats, FormDifference)
+        else ((flags, floats),)
     )
     result: Any = True
-    for form in forms:
-        for field_value in form[:8]:
-            result = result & field_value
+    for flag_form, float_form in pairs:
+        assert not isinstance(flag_form, FormDifference)
+        assert not isinstance(float_form, FormDifference)
+        for start in (0, 4):
+            f = flag_form[start : start + 4]
+            v = float_form[start : start + 4]
+            first_exact = f[0] & f[1]
+            second_exact = f[2] & f[3]
+            term = (
+                (first_exact & second_exact)
+                | (first_exact & (v[0] == v[1]))
+                | (second_exact & (v[2] == v[3]))
+            )
+            result = result & term
     return result
 
 
@@ -331,7 +351,7 @@ class _Context:
                         float_value,
                         bound,
                         np.atleast_1d(exactly_evaluated_of(decision)),
-                        np.atleast_1d(_inputs_exact(flags[name])),
+                        np.atleast_1d(_inputs_exact(flags[name], decision)),
                     )
                 )
             exact_value = Fraction(np.atleast_1d(value_of(exacts[name]))[0])
@@ -404,7 +424,7 @@ class _Context:
                 values,
                 bounds,
                 exactly_evaluated_of(turns),
-                _inputs_exact(turn_decisions(self.flag_x, self.flag_y, size)),
+                _inputs_exact(turn_decisions(self.flag_x, self.flag_y, size), turns),
             )
         exact_values = value(turn_decisions(self.exact_x, self.exact_y, size))
         for k in range(size):
@@ -569,7 +589,7 @@ class _Context:
                     values[name],
                     bound_of(decision),
                     exactly_evaluated_of(decision),
-                    _inputs_exact(flags[name]),
+                    _inputs_exact(flags[name], decision),
                 )
         ok: Any = np.ones(len(columns), dtype=bool)
         for kind in GraspKind:

@@ -2,11 +2,12 @@
 
 ``exactcap analyse POLYGON.json [--json]`` prints every equilibrium grasp of the polygon
 with the capturing intervals of the immobilizing squeezing ones. ``exactcap check
-POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.checker`).
-Exit status: 0 on success (for ``check``: every float decision certified), 1 when
-``check`` finds a fragile or wrong float decision, 2 on bad input or usage (one line on
-stderr, no traceback), 3 on an internal error (a bug; set ``EXACTCAP_DEBUG=1`` for the
-traceback).
+POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.checker`);
+``exactcap fuzz MODULE:FUNCTION`` fuzzes a user's float function (:mod:`exactcap.fuzz`).
+Exit status: 0 on success (for ``check``: every float decision certified; for ``fuzz``:
+no disagreement found), 1 when ``check`` finds a fragile or wrong float decision or
+``fuzz`` a disagreement, 2 on bad input or usage (one line on stderr, no traceback), 3 on
+an internal error (a bug; set ``EXACTCAP_DEBUG=1`` for the traceback).
 """
 
 from __future__ import annotations
@@ -89,7 +90,59 @@ def _parser() -> argparse.ArgumentParser:
     check_parser.add_argument(
         "--max-listed", type=int, default=20, help="how many uncertified candidates to list"
     )
+    fuzz_parser = commands.add_parser(
+        "fuzz",
+        help="fuzz a float grasp function against the exact core",
+        description=(
+            "Fuzz MODULE:FUNCTION, a function from a list of (x, y) floats to a list of "
+            "grasps ({'type': 1, 'features': [{'vertex': 2}, {'vertex': 7}]}, see "
+            "exactcap.fuzz), against the exact core; print the shrunk counterexample with "
+            "the exact reason. Exit status 0 when nothing was found, 1 when a disagreement "
+            "was found."
+        ),
+    )
+    fuzz_parser.add_argument("function", metavar="MODULE:FUNCTION")
+    fuzz_parser.add_argument("--max-examples", type=int, default=200)
+    fuzz_parser.add_argument("--family", default="all", help="polygon family (default: all)")
+    fuzz_parser.add_argument("--oracle", choices=["doubles", "exact-input"], default="doubles")
+    fuzz_parser.add_argument("--types", default="1,2", help="grasp types to compare, e.g. 1,2")
+    fuzz_parser.add_argument(
+        "--kinds", default="squeezing", help="kinds to compare: squeezing, stretching or both"
+    )
+    fuzz_parser.add_argument("--seed", type=int, default=0)
     return parser
+
+
+def _run_fuzz(arguments: argparse.Namespace) -> int:
+    from exactcap.fuzz import FAMILIES, fuzz, load_function
+
+    if arguments.family not in FAMILIES:
+        raise InputError(
+            f"unknown family {arguments.family!r} (choose from {', '.join(sorted(FAMILIES))})"
+        )
+    if arguments.max_examples < 1:
+        raise InputError(f"--max-examples must be at least 1, got {arguments.max_examples}")
+    try:
+        types = [int(t) for t in arguments.types.split(",")]
+    except ValueError:
+        raise InputError(
+            f"--types must be a comma-separated list of 1..6, got {arguments.types!r}"
+        ) from None
+    kinds = arguments.kinds.split(",")
+    if not set(kinds) <= {"squeezing", "stretching"} or not set(types) <= set(range(1, 7)):
+        raise InputError("--types takes 1..6 and --kinds squeezing and/or stretching")
+    function = load_function(arguments.function)
+    report = fuzz(
+        function,
+        polygons=FAMILIES[arguments.family](),
+        max_examples=arguments.max_examples,
+        oracle=arguments.oracle,
+        types=types,
+        kinds=kinds,
+        seed=arguments.seed,
+    )
+    print(report)
+    return 1 if report.found else EXIT_OK
 
 
 def _run_check(arguments: argparse.Namespace) -> int:
@@ -125,7 +178,12 @@ def _run_analyse(arguments: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     arguments = _parser().parse_args(argv)
-    runners = {"analyse": _run_analyse, "analyze": _run_analyse, "check": _run_check}
+    runners = {
+        "analyse": _run_analyse,
+        "analyze": _run_analyse,
+        "check": _run_check,
+        "fuzz": _run_fuzz,
+    }
     try:
         return runners[arguments.command](arguments)
     except InputError as error:

@@ -186,9 +186,10 @@ def evaluated_exactly(form: Form) -> Number:
     """Whether every operation of :func:`value` on these doubles was exact (boolean, elementwise).
 
     If so, and the inputs are the exact input values, the float value is the exact value.
-    Uses error-free transformations; any overflow or NaN makes the answer False, and so does
-    a product below ``2**-960`` (TwoProduct's error term could underflow there) unless one
-    of its factors is zero.
+    A product with an exactly zero factor counts as exact whatever the other factor's
+    rounding. Uses error-free transformations; any overflow or NaN makes the answer False,
+    and so does a product below ``2**-960`` (TwoProduct's error term could underflow
+    there) unless one of its factors is zero.
     """
     with np.errstate(all="ignore"):
         d1, t1 = _sum_tail(form.a1, -form.a2)
@@ -198,9 +199,19 @@ def evaluated_exactly(form: Form) -> Number:
         left, t5 = _product_tail(d1, d2)
         right, t6 = _product_tail(d3, d4)
         total, t7 = _sum_tail(left, right if form.sign > 0 else -right)
-        tails_zero = (t1 == 0) & (t2 == 0) & (t3 == 0) & (t4 == 0) & (t5 == 0) & (t6 == 0)
+        # A product is exact when both differences are, or when one difference is exactly
+        # zero (then the other's rounding does not matter), and the product itself is.
+        left_exact = _product_exact(t1, t2, d1, d2, t5)
+        right_exact = _product_exact(t3, t4, d3, d4, t6)
         representable = _representable_product(left, d1, d2) & _representable_product(right, d3, d4)
-        return tails_zero & (t7 == 0) & np.isfinite(total) & representable
+        return left_exact & right_exact & (t7 == 0) & np.isfinite(total) & representable
+
+
+def _product_exact(tail1: Any, tail2: Any, first: Any, second: Any, product_tail: Any) -> Any:
+    zero_first = (first == 0) & (tail1 == 0)
+    zero_second = (second == 0) & (tail2 == 0)
+    both = (tail1 == 0) & (tail2 == 0)
+    return (both | zero_first | zero_second) & (product_tail == 0)
 
 
 def _representable_product(product: Any, first: Any, second: Any) -> Any:

@@ -28,7 +28,7 @@ import functools
 import math
 from collections.abc import Callable
 from fractions import Fraction
-from typing import Any
+from typing import Any, Literal
 
 try:
     from hypothesis import strategies as st
@@ -168,28 +168,35 @@ def _check_places(decimal_places: tuple[int, int] | None) -> None:
     _check_int("decimal_places[1]", high, low)
 
 
+Alignment = Literal["any", "independent", "mirrored", "cone-ray"]
+
+
 def notched_rectangles(
     *,
     width: int = 10,
     height: int = 6,
     max_denominator: int = 4,
     decimal_places: tuple[int, int] | None = None,
-    mirrored: bool | None = None,
+    alignment: Alignment = "any",
 ) -> st.SearchStrategy[Vertices]:
     """The rectangle ``[0, width] x [0, height]`` with a Lambda-notch below and a V-notch above.
 
-    Each notch is a triangle cut into its edge: base ``[x0, x1]`` on the edge and apex at
-    depth ``depth``. Coordinates are multiples of ``1 / max_denominator``, or, with
-    ``decimal_places=(lo, hi)``, decimals with ``lo`` to ``hi`` digits after the point (the
-    family where binary floats misjudge exact ties). ``mirrored=True`` places the V-notch
-    straight above the Lambda-notch (same base), which makes exact alignments of cone
-    rays, parallel edges and feet at edge ends common; ``None`` draws it either way.
-    Shrinks towards narrow notches near the left, shallow depths, fewer digits.
+    Each notch is a triangle cut into its edge. Coordinates are multiples of
+    ``1 / max_denominator``, or, with ``decimal_places=(lo, hi)``, decimals with ``lo`` to
+    ``hi`` digits after the point: the family where binary floats misjudge exact ties.
+    ``alignment`` places the V-notch: ``"independent"`` anywhere; ``"mirrored"`` straight
+    above the Lambda-notch (vertical squeeze directions, parallel notch sides);
+    ``"cone-ray"`` with its apex exactly on a bounding ray of the Lambda apex's cone (the
+    boundary case of a type-1 grasp, oblique, so float arithmetic must round); ``"any"``
+    draws one of these. All coordinates keep the requested number of digits. Shrinks
+    towards narrow notches near the left, shallow depths and fewer digits.
     """
     _check_int("width", width, 2)
     _check_int("height", height, 2)
     _check_int("max_denominator", max_denominator, 1)
     _check_places(decimal_places)
+    if alignment not in ("any", "independent", "mirrored", "cone-ray"):
+        raise ValueError(f"unknown alignment {alignment!r}")
 
     @st.composite
     def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
@@ -204,13 +211,56 @@ def notched_rectangles(
             return x0, x1, apex_x, draw(depth)
 
         b0, b1, bax, bdepth = notch()
-        same = draw(st.booleans()) if mirrored is None else mirrored
-        t0, t1, tax, tdepth = (b0, b1, bax, draw(depth)) if same else notch()
-        bottom = [(0, 0), (b0, 0), (bax, bdepth), (b1, 0), (w, 0)]
-        top = [(w, h), (t1, h), (tax, h - tdepth), (t0, h), (0, h)]
-        return _scaled(_without_straight_corners(bottom + top), q)
+        mode = alignment
+        if mode == "any":
+            mode = draw(st.sampled_from(["independent", "mirrored", "cone-ray"]))
+        top: list[tuple[Fraction, Fraction]]
+        if mode == "cone-ray":
+            apex = _on_cone_ray(draw, (b0, b1, bax, bdepth), w, h)
+            spread = draw(st.integers(1, max(1, q // 2)))
+            top = [
+                (Fraction(apex[0] + spread), Fraction(h)),
+                apex,
+                (Fraction(apex[0] - spread), Fraction(h)),
+            ]
+        else:
+            t0, t1, tax, tdepth = (b0, b1, bax, draw(depth)) if mode == "mirrored" else notch()
+            top = [
+                (Fraction(t1), Fraction(h)),
+                (Fraction(tax), Fraction(h - tdepth)),
+                (Fraction(t0), Fraction(h)),
+            ]
+        bottom = [(0, 0), (b0, 0), (bax, bdepth), (b1, 0), (w, 0), (w, h)]
+        points = (
+            [(Fraction(x), Fraction(y)) for x, y in bottom] + top + [(Fraction(0), Fraction(h))]
+        )
+        return [(x / q, y / q) for x, y in points]
 
     return build().filter(_valid)
+
+
+def _on_cone_ray(
+    draw: Callable[[st.SearchStrategy[Any]], Any],
+    notch: tuple[int, int, int, int],
+    w: int,
+    h: int,
+) -> tuple[Fraction, Fraction]:
+    """An integer point (in grid units) ``m + k nu``: on a bounding ray of the apex's cone.
+
+    ``nu`` is an inward normal of one of the Lambda apex's edges, reduced to its primitive
+    integer direction so that small ``k`` stay inside the rectangle and on the grid.
+    """
+    b0, b1, apex_x, depth = notch
+    left = draw(st.booleans())
+    nu = (-depth, apex_x - b0) if left else (depth, b1 - apex_x)  # inward normals of m's edges
+    divisor = math.gcd(*nu) or 1
+    step = (nu[0] // divisor, nu[1] // divisor)
+    k = draw(st.integers(1, 40))
+    x, y = apex_x + k * step[0], depth + k * step[1]
+    if not (depth < y < h - 1 and 1 < x < w - 1):
+        k = 1
+        x, y = apex_x + step[0], depth + step[1]
+    return Fraction(x), Fraction(y)
 
 
 def cone_ray_polygons(
@@ -218,51 +268,48 @@ def cone_ray_polygons(
 ) -> st.SearchStrategy[Vertices]:
     """A concave vertex exactly on (or one ulp off) a bounding ray of another's cone.
 
-    A rectangle ``[0, 10] x [0, 6]`` with a Lambda-notch of apex ``m`` below and a narrow,
-    deep V-notch above whose apex ``n`` is ``m + t * nu`` for an inward normal ``nu`` of one
-    of ``m``'s edges: the direction ``n - m`` lies exactly on a bounding ray of ``m``'s cone,
-    the boundary case of a type-1 grasp. With ``offset="ulp"`` the apex's x-coordinate is
-    moved to the next double up or down (exactly that double), so the exact answer is
-    decided by one ulp; ``"exact"`` keeps the tie, ``"either"`` draws. Coordinates are
-    decimals with ``decimal_places`` digits. Shrinks towards fewer digits and small notches.
+    :func:`notched_rectangles` with ``alignment="cone-ray"``: the V apex ``n`` lies on a
+    bounding ray of the Lambda apex ``m``'s cone, so ``n - m`` is the boundary case of a
+    type-1 grasp. With ``offset="ulp"`` the V apex's x-coordinate is moved to the next
+    double up or down (exactly that double), so one ulp decides the exact answer;
+    ``"exact"`` keeps the tie and ``"either"`` draws. Shrinks like
+    :func:`notched_rectangles`, and towards the exact tie.
     """
     _check_places(decimal_places)
     if offset not in ("exact", "ulp", "either"):
         raise ValueError(f"offset must be 'exact', 'ulp' or 'either', not {offset!r}")
+    base = notched_rectangles(decimal_places=decimal_places, alignment="cone-ray")
 
     @st.composite
     def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
-        q = 10 ** draw(st.integers(*decimal_places))
-        w, h = 10 * q, 6 * q
-        b0 = draw(st.integers(q, 4 * q))
-        half = draw(st.integers(1, q))
-        apex_x, depth = b0 + half, draw(st.integers(1, max(1, q)))
-        b1 = apex_x + half
-        left_ray = draw(st.booleans())
-        # Inward normal of the edge into m (from (b0, 0)) or out of m (to (b1, 0)).
-        nu = (-depth, apex_x - b0) if left_ray else (depth, b1 - apex_x)
-        steps = draw(st.integers(1, 20))
-        t = Fraction(steps, 4 * q)
-        n = (apex_x + t * nu[0], depth + t * nu[1])
-        if not (depth < n[1] < h - 1 and q < n[0] < w - q):
-            n = (Fraction(apex_x), Fraction(h - q))
-        spread = Fraction(draw(st.integers(1, q)), 4)
-        vertices = [
-            (Fraction(0), Fraction(0)), (Fraction(b0), Fraction(0)),
-            (Fraction(apex_x), Fraction(depth)), (Fraction(b1), Fraction(0)),
-            (Fraction(w), Fraction(0)), (Fraction(w), Fraction(h)),
-            (n[0] + spread, Fraction(h)), n, (n[0] - spread, Fraction(h)),
-            (Fraction(0), Fraction(h)),
-        ]  # fmt: skip
-        vertices = [(x / q, y / q) for x, y in vertices]
+        vertices: Vertices = draw(base)
         mode = draw(st.sampled_from(["exact", "ulp"])) if offset == "either" else offset
         if mode == "ulp":
-            x, y = vertices[7]
             direction = draw(st.sampled_from([math.inf, -math.inf]))
-            vertices[7] = (Fraction(math.nextafter(float(x), direction)), y)
+            vertices = [*vertices[:7], _off_the_ray(vertices, direction), *vertices[8:]]
         return vertices
 
     return build().filter(_valid)
+
+
+def _off_the_ray(vertices: Vertices, direction: float) -> tuple[Fraction, Fraction]:
+    """The V apex (vertex 7) moved by one ulp across the Lambda apex's (vertex 2) cone ray.
+
+    Moving x leaves a horizontal ray's cross product unchanged, so y moves instead there.
+    """
+    (x, y), m = vertices[7], vertices[2]
+    edges = ((vertices[1], m), (m, vertices[3]))
+
+    def on_a_ray(px: Fraction, py: Fraction) -> bool:
+        # cross(nu, p - m) with nu = (-(b.y - a.y), b.x - a.x), the inward normal of a -> b
+        return any(
+            -(b[1] - a[1]) * (py - m[1]) - (b[0] - a[0]) * (px - m[0]) == 0 for a, b in edges
+        )
+
+    moved_x = (Fraction(math.nextafter(float(x), direction)), y)
+    if not on_a_ray(*moved_x):
+        return moved_x
+    return (x, Fraction(math.nextafter(float(y), direction)))
 
 
 def feet_at_edge_ends(*, decimal_places: tuple[int, int] = (1, 2)) -> st.SearchStrategy[Vertices]:
