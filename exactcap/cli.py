@@ -22,6 +22,7 @@ from exactcap import __version__
 from exactcap.analysis import analyse
 from exactcap.errors import InputError
 from exactcap.io import analysis_document, dumps, load_polygon
+from exactcap.polygon import Polygon
 from exactcap.report import render_report
 
 __all__ = ["main"]
@@ -67,6 +68,12 @@ def _parser() -> argparse.ArgumentParser:
         choices=["immobilizing", "all", "none"],
         default="immobilizing",
         help="which stretching grasps to report (default: the immobilizing type 1)",
+    )
+    analyse_parser.add_argument(
+        "--engine",
+        choices=["exact", "float"],
+        default="exact",
+        help="exact (default), or the float64 twin on the nearest doubles (for comparison)",
     )
     check_parser = commands.add_parser(
         "check",
@@ -114,7 +121,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _run_fuzz(arguments: argparse.Namespace) -> int:
-    from exactcap.fuzz import FAMILIES, fuzz, load_function
+    try:
+        from exactcap.fuzz import FAMILIES, fuzz, load_function
+    except ImportError as error:
+        raise InputError(str(error)) from None
 
     if arguments.family not in FAMILIES:
         raise InputError(
@@ -167,11 +177,31 @@ def _run_check(arguments: argparse.Namespace) -> int:
 
 def _run_analyse(arguments: argparse.Namespace) -> int:
     polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    if arguments.engine == "float":
+        return _run_float_analyse(polygon, arguments)
     analysis = analyse(polygon, include_stretching=arguments.stretching)
     if arguments.json:
         sys.stdout.write(dumps(analysis_document(analysis)))
     else:
         sys.stdout.write(render_report(analysis))
+    return EXIT_OK
+
+
+def _run_float_analyse(polygon: Polygon, arguments: argparse.Namespace) -> int:
+    from exactcap.float_twin import float_analyse
+    from exactcap.io import float_analysis_document
+    from exactcap.radicals import nearest_float
+    from exactcap.report import render_float_report
+
+    kept = sorted(polygon.ring.user_vertex)
+    if len(kept) != len(polygon):
+        raise InputError("--engine float does not merge collinear vertices; remove them first")
+    doubles = [(nearest_float(x), nearest_float(y)) for x, y in polygon.vertices]
+    analysis = float_analyse(doubles, include_stretching=arguments.stretching)
+    if arguments.json:
+        sys.stdout.write(dumps(float_analysis_document(analysis, polygon)))
+    else:
+        sys.stdout.write(render_float_report(analysis, polygon))
     return EXIT_OK
 
 

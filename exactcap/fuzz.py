@@ -128,10 +128,16 @@ class Disagreement:
 
 @dataclass(frozen=True)
 class FuzzReport:
-    """The outcome of a fuzzing run."""
+    """The outcome of a fuzzing run.
+
+    ``examples`` counts the polygons tried up to the first disagreement (all of them when
+    none was found); ``seconds_to_first`` is the time to that first disagreement and
+    ``seconds`` the whole run, shrinking included.
+    """
 
     examples: int
     seconds: float
+    seconds_to_first: float | None
     counterexample: list[tuple[Fraction, Fraction]] | None
     doubles: FloatVertices | None
     disagreements: tuple[Disagreement, ...]
@@ -285,6 +291,9 @@ def fuzz(
     wanted_kinds = {GraspKind(k) for k in kinds}
     source = polygons if polygons is not None else FAMILIES["all"]()
     counter = {"calls": 0, "first": 0}
+    first_seen: list[float] = []
+
+    start = time.perf_counter()
 
     def disagreements(vertices: list[tuple[Fraction, Fraction]]) -> list[Disagreement]:
         doubles = [(nearest_float(x), nearest_float(y)) for x, y in vertices]
@@ -304,9 +313,9 @@ def fuzz(
         result = bool(disagreements(vertices))
         if result and not counter["first"]:
             counter["first"] = counter["calls"]
+            first_seen.append(time.perf_counter() - start)
         return result
 
-    start = time.perf_counter()
     try:
         shrunk = find(
             source,
@@ -320,11 +329,13 @@ def fuzz(
             random=Random(seed),
         )
     except NoSuchExample:
-        return FuzzReport(counter["calls"], time.perf_counter() - start, None, None, (), oracle)
+        elapsed = time.perf_counter() - start
+        return FuzzReport(counter["calls"], elapsed, None, None, None, (), oracle)
     elapsed = time.perf_counter() - start
     doubles = [(nearest_float(x), nearest_float(y)) for x, y in shrunk]
+    found = tuple(disagreements(shrunk))
     return FuzzReport(
-        counter["first"], elapsed, list(shrunk), doubles, tuple(disagreements(shrunk)), oracle
+        counter["first"], elapsed, first_seen[0], list(shrunk), doubles, found, oracle
     )
 
 

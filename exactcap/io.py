@@ -16,6 +16,7 @@ correctly rounded from them, deterministic key order.
 from __future__ import annotations
 
 import json
+import math
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -32,6 +33,7 @@ from exactcap.rationals import format_rational
 __all__ = [
     "analysis_document",
     "dumps",
+    "float_analysis_document",
     "grasp_document",
     "load_polygon",
     "parse_json",
@@ -127,11 +129,6 @@ def _exact(value: Fraction) -> str:
     return format_rational(value)
 
 
-def _float_or_none(value: float) -> float | None:
-    """JSON has no infinities: a float too large for a double is written as null."""
-    return value if value not in (float("inf"), float("-inf")) else None
-
-
 def _point(point: Point) -> list[str]:
     return [_exact(point[0]), _exact(point[1])]
 
@@ -159,9 +156,9 @@ def _interval(interval: CapturingInterval) -> dict[str, Any]:
     return {
         "lo_squared": _exact(interval.lo_squared),
         "hi_squared": _exact(interval.hi_squared),
-        "lo": _float_or_none(interval.lo),
-        "hi": _float_or_none(interval.hi),
-        "width": _float_or_none(interval.width),
+        "lo": interval.lo,
+        "hi": interval.hi,
+        "width": interval.width,
         "attained": attained,
     }
 
@@ -178,7 +175,7 @@ def grasp_document(grasp: Grasp) -> dict[str, Any]:
     if grasp.family is not None:
         document["family"] = [[_point(p) for p in segment] for segment in grasp.family]
     document["distance_squared"] = _exact(grasp.distance_squared)
-    document["distance"] = _float_or_none(nearest_float_sqrt(grasp.distance_squared))
+    document["distance"] = nearest_float_sqrt(grasp.distance_squared)
     if grasp.interval is not None:
         document["interval"] = _interval(grasp.interval)
     return document
@@ -205,6 +202,61 @@ def analysis_document(analysis: Analysis) -> dict[str, Any]:
     }
 
 
+def float_analysis_document(analysis: Any, polygon: Polygon) -> dict[str, Any]:
+    """The float twin's result in the shape of :func:`analysis_document`.
+
+    Exact strings become the twin's floats (``lo_squared`` is a number here); the
+    ``"engine"`` key says which side produced it. ``analysis`` is a
+    :class:`exactcap.float_twin.FloatAnalysis` of ``polygon``'s nearest doubles.
+    """
+    grasps = []
+    for grasp in analysis.grasps:
+        document: dict[str, Any] = {
+            "type": int(grasp.type),
+            "kind": grasp.kind.value,
+            "immobilizing": grasp.immobilizing,
+            "features": [_feature(feature) for feature in grasp.features],
+            "fingers": None if grasp.fingers is None else [list(p) for p in grasp.fingers],
+        }
+        if grasp.family is not None:
+            document["family"] = [[list(p) for p in segment] for segment in grasp.family]
+        document["distance_squared"] = grasp.distance_squared
+        if grasp.interval is not None:
+            interval = grasp.interval
+            document["interval"] = {
+                "lo_squared": interval.lo_squared,
+                "hi_squared": interval.hi_squared,
+                "lo": interval.lo,
+                "hi": interval.hi,
+                "width": interval.width,
+            }
+        grasps.append(document)
+    return {
+        "exactcap": __version__,
+        "engine": "float64 twin on the nearest doubles of the input",
+        "polygon": {
+            "name": polygon.name,
+            "vertices": len(polygon),
+            "orientation": "counterclockwise"
+            if analysis.ring.counterclockwise_input
+            else "clockwise",
+        },
+        "grasps": grasps,
+    }
+
+
+def _json_safe(document: Any) -> Any:
+    """Replace non-finite floats by null, recursively: JSON has no infinities, and a value
+    too large for a double (say ``sqrt`` of a 700-digit square) has no float to show."""
+    if isinstance(document, float):
+        return document if math.isfinite(document) else None
+    if isinstance(document, dict):
+        return {key: _json_safe(value) for key, value in document.items()}
+    if isinstance(document, list):
+        return [_json_safe(value) for value in document]
+    return document
+
+
 def dumps(document: Any) -> str:
     """Deterministic JSON text (two-space indent, insertion key order, trailing newline)."""
-    return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    return json.dumps(_json_safe(document), indent=2, ensure_ascii=False, allow_nan=False) + "\n"

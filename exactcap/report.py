@@ -7,6 +7,7 @@ digits. The order is the analysis order, so the text is deterministic.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 from exactcap.analysis import Analysis
 from exactcap.grasps import EdgeFeature, Feature, Grasp
@@ -14,7 +15,7 @@ from exactcap.polygon import Point
 from exactcap.radicals import nearest_float_sqrt
 from exactcap.rationals import format_point, format_rational
 
-__all__ = ["render_report"]
+__all__ = ["render_float_report", "render_report"]
 
 
 def _feature(feature: Feature) -> str:
@@ -102,4 +103,47 @@ def render_report(analysis: Analysis) -> str:
     for kind, by_type in analysis.counts().items():
         counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
         lines.append(f"{kind.value}: {counts}")
+    return "\n".join(lines) + "\n"
+
+
+def render_float_report(analysis: Any, polygon: Any) -> str:
+    """The float twin's result as text, in the layout of :func:`render_report`.
+
+    ``analysis`` is a :class:`exactcap.float_twin.FloatAnalysis` of ``polygon``'s doubles.
+    """
+
+    def point(p: tuple[float, float]) -> str:
+        return f"({p[0]!r}, {p[1]!r})"
+
+    lines = [
+        f"{polygon.name or 'polygon'}: {len(polygon)} vertices "
+        "(float64 twin on the nearest doubles; not exact)",
+        "",
+    ]
+    rows = []
+    for rank, grasp in enumerate(analysis.ranked, start=1):
+        interval = grasp.interval
+        rows.append(
+            [
+                str(rank),
+                str(int(grasp.type)),
+                ", ".join(_feature(f) for f in grasp.features),
+                ", ".join(point(p) for p in grasp.fingers),
+                _float(interval.lo),
+                _float(interval.hi),
+                _float(interval.width),
+            ]
+        )
+    if rows:
+        lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
+        lines += _table(["#", "type", "features", "fingers", "lo", "hi", "width"], rows)
+    else:
+        lines.append("No immobilizing squeezing grasp (type 1 or 2).")
+    others = [
+        [str(int(g.type)), g.kind.value, ", ".join(_feature(f) for f in g.features)]
+        for g in analysis.grasps
+        if g.interval is None
+    ]
+    if others:
+        lines += ["", "Other equilibrium grasps:", *_table(["type", "kind", "features"], others)]
     return "\n".join(lines) + "\n"

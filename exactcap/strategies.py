@@ -344,13 +344,15 @@ def feet_at_edge_ends(*, decimal_places: tuple[int, int] = (1, 2)) -> st.SearchS
 def collinear_decimal_polygons(
     *, decimal_places: tuple[int, int] = (1, 2)
 ) -> st.SearchStrategy[Vertices]:
-    """A concave vertex exactly on the line of a non-adjacent edge, in decimal coordinates.
+    """Exact collinearity in decimal coordinates, which binary floats do not see.
 
-    The Lambda-notch apex ``m`` of ``[0, 10] x [0, 6]`` lies exactly on the line through a
-    V-notch edge above it (the V apex is on the segment from the notch's base corner to
-    ``m``), so the side test of the pair is exactly zero, like the decimal triple
-    (0, 0), (0.7, 0.4), (2.1, 1.2) that binary floats call non-collinear. Shrinks towards
-    fewer digits.
+    In ``[0, 10] x [0, 6]`` with a Lambda-notch below and a V-notch above, one of two
+    constructions (drawn): the V-notch's right side exactly antiparallel to the Lambda's
+    left side (``-lambda`` times its direction), so the two can hold an exact type-3
+    family that floats see as not quite parallel; or the Lambda apex exactly on the line
+    of a V-notch side, like the decimal triple (0, 0), (0.7, 0.4), (2.1, 1.2). Note that a
+    vertex on an edge's line always has its foot outside that edge, so the second kind
+    never decides a grasp; it exercises orientation tests. Shrinks towards fewer digits.
     """
     _check_places(decimal_places)
 
@@ -361,14 +363,26 @@ def collinear_decimal_polygons(
         b0 = draw(st.integers(q, 4 * q))
         apex_x, depth = b0 + draw(st.integers(1, 2 * q)), draw(st.integers(1, 2 * q))
         b1 = apex_x + draw(st.integers(1, 2 * q))
-        t0 = draw(st.integers(q, 9 * q))
-        lam = Fraction(draw(st.integers(1, 9)), 10)  # V apex on [(t0, h), m]
-        v_apex = (t0 + lam * (apex_x - t0), h + lam * (depth - h))
-        t1 = t0 + draw(st.integers(1, 2 * q)) * (1 if v_apex[0] >= t0 else -1)
-        top_corners = sorted([t0, t1], reverse=True)
+        top: list[tuple[Fraction, int]]
+        if draw(st.booleans()):
+            # V apex a, right corner (t1, h) with (a - (t1, h)) = -lam (m - (b0, 0)).
+            lam = Fraction(draw(st.integers(1, 10)), 10)
+            v_depth = lam * depth
+            tax = Fraction(draw(st.integers(apex_x - q, apex_x + 3 * q)))
+            t1 = tax + lam * (apex_x - b0)
+            t0 = tax - draw(st.integers(1, 2 * q))
+            top = [(t1, h), (tax, h), (t0, h)]
+            v_apex = (tax, h - v_depth)
+        else:
+            t0 = Fraction(draw(st.integers(q, 9 * q)))
+            lam = Fraction(draw(st.integers(1, 9)), 10)  # V apex on [(t0, h), m]
+            v_apex = (t0 + lam * (apex_x - t0), h + lam * (depth - h))
+            t1 = t0 + draw(st.integers(1, 2 * q)) * (1 if v_apex[0] >= t0 else -1)
+            right, left = max(t0, t1), min(t0, t1)
+            top = [(right, h), (v_apex[0], h), (left, h)]
         vertices = [
             (0, 0), (b0, 0), (apex_x, depth), (b1, 0), (w, 0), (w, h),
-            (top_corners[0], h), v_apex, (top_corners[1], h), (0, h),
+            top[0], v_apex, top[2], (0, h),
         ]  # fmt: skip
         return [(Fraction(x) / q, Fraction(y) / q) for x, y in vertices]
 
@@ -382,7 +396,10 @@ def kettner_polygons() -> st.SearchStrategy[Vertices]:
     then ``q = (12, 12)`` and ``r = (24, 24)``, closed by ``(0, 30)`` and ``(-5, 5)``. The turn at
     ``q`` is ``orientation(p, q, r)``, which floats get wrong on much of that grid. Every
     coordinate is a double, so the twin sees the exact input. Exactly collinear choices
-    (a straight vertex) are filtered. Shrinks towards ``i = j = 0``.
+    (a straight vertex) are filtered. A nearly straight vertex has a nearly degenerate
+    cone, so it takes part in no strict grasp: this family tests orientation and turn
+    decisions (``exactcap check`` reports their flips), not grasp lists. Shrinks towards
+    ``i = j = 0``.
     """
 
     @st.composite

@@ -105,3 +105,22 @@ def test_cli_exit_codes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     assert main(["check", str(bad)]) == 2
     assert capsys.readouterr().err.count("\n") == 1
     assert main(["check", str(EXAMPLE), "--eps", "-1"]) == 2
+
+
+def test_fuzzer_counterexample_checks_as_wrong() -> None:
+    # The acceptance chain: fuzz the twin on the decimal notched rectangles, then run the
+    # checker on the polygon the fuzzer returns.
+    from exactcap.fuzz import fuzz, twin_function
+    from exactcap.strategies import notched_rectangles
+
+    found = fuzz(
+        twin_function(),
+        polygons=notched_rectangles(decimal_places=(1, 3)),
+        oracle="exact-input",
+        max_examples=300,
+    )
+    assert found.counterexample is not None
+    report = check(Polygon(found.counterexample))
+    wrong = [g for g in report.grasps if g.verdict == "wrong"]
+    assert wrong and all(g.flipped for g in wrong)
+    assert report.exit_code == 1

@@ -178,3 +178,14 @@ def test_console_script(tmp_path: Path) -> None:
         text=True,
     )
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1
+
+
+def test_float_engine_has_the_same_shape(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["analyse", str(EXAMPLE), "--json", "--engine", "float"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["engine"].startswith("float64")
+    (grasp,) = immobilizing_squeezing(document)
+    assert grasp["features"] == [{"vertex": 2}, {"vertex": 7}]
+    assert grasp["interval"]["hi_squared"] == 26.0
+    assert main(["analyse", str(EXAMPLE), "--engine", "float"]) == 0
+    assert "float64 twin" in capsys.readouterr().out

@@ -51,18 +51,20 @@ def test_feet_family_has_a_foot_exactly_at_an_edge_end(vertices) -> None:
 
 @relaxed
 @given(strats.collinear_decimal_polygons())
-def test_collinear_family_has_a_vertex_exactly_on_an_edge_line(vertices) -> None:
+def test_collinear_family_is_exactly_collinear_somewhere(vertices) -> None:
+    # Either the Lambda's left side (edge 1) and the V's right side (edge 6) are exactly
+    # antiparallel, or the Lambda apex (vertex 2) lies exactly on the line of a V side.
     polygon = Polygon(vertices)
-    zero_sides = [
-        edge
-        for edge in range(len(vertices))
-        if edge not in (1, 2)
+    sides = explain(polygon, GraspKind.SQUEEZING, (EdgeFeature(1, (1,)), EdgeFeature(6, (6,))))
+    parallel = any(r.name == "edges parallel" and r.exact_value == 0 for r in sides)
+    on_line = any(
+        r.name == "vertex on the edge's inner side" and r.exact_value == 0
+        for edge in (6, 7)
         for r in explain(
             polygon, GraspKind.SQUEEZING, (VertexFeature(2), EdgeFeature(edge, (edge,)))
         )
-        if r.name == "vertex on the edge's inner side" and r.exact_value == 0
-    ]
-    assert zero_sides
+    )
+    assert parallel or on_line
 
 
 @relaxed
