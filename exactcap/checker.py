@@ -32,6 +32,20 @@ from typing import Any, Literal
 import numpy as np
 
 from exactcap.analysis import Analysis, analyse
+from exactcap.decisions import (
+    EDGE_EDGE_REQUIREMENTS,
+    VERTEX_EDGE_REQUIREMENTS,
+    VERTEX_VERTEX_REQUIREMENTS,
+    RingView,
+    edge_edge_decisions,
+    line_candidate_forms,
+    orientation_terms,
+    ray_candidate_forms,
+    satisfied,
+    turn_decisions,
+    vertex_edge_decisions,
+    vertex_vertex_decisions,
+)
 from exactcap.equilibrium import GraspKind
 from exactcap.float_kernel import (
     UNIT_ROUNDOFF,
@@ -46,23 +60,7 @@ from exactcap.float_kernel import (
     value,
     value_of,
 )
-from exactcap.float_twin import (
-    EDGE_EDGE_REQUIREMENTS,
-    VERTEX_EDGE_REQUIREMENTS,
-    VERTEX_VERTEX_REQUIREMENTS,
-    FloatAnalysis,
-    FloatGrasp,
-    FloatRing,
-    edge_edge_decisions,
-    float_analyse,
-    line_candidate_forms,
-    orientation_terms,
-    ray_candidate_forms,
-    satisfied,
-    turn_decisions,
-    vertex_edge_decisions,
-    vertex_vertex_decisions,
-)
+from exactcap.float_twin import FloatAnalysis, FloatGrasp, float_analyse
 from exactcap.grasps import EdgeFeature, Feature, Grasp, GraspType, StretchingChoice, VertexFeature
 from exactcap.polygon import Polygon
 from exactcap.radicals import compare_sqrt_differences, nearest_float
@@ -293,7 +291,7 @@ class _Context:
     def __init__(
         self,
         polygon: Polygon,
-        ring: FloatRing,
+        ring: RingView,
         exact_points: list[tuple[Fraction, Fraction]],
         kept: list[int],
         eps: float,
@@ -642,6 +640,10 @@ class _Context:
         return tuple(inversions), uncertified
 
     def interval_exact(self, grasp: FloatGrasp) -> bool:
+        with np.errstate(all="ignore"):
+            return self._interval_exact(grasp)
+
+    def _interval_exact(self, grasp: FloatGrasp) -> bool:
         """Whether the twin computed both squared ends of this interval without rounding.
 
         Checked the way a float program could check itself: every form by error-free

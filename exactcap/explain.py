@@ -16,18 +16,18 @@ from typing import Any
 
 import numpy as np
 
-from exactcap.equilibrium import GraspKind
-from exactcap.float_kernel import value_of
-from exactcap.float_twin import (
+from exactcap.decisions import (
     EDGE_EDGE_REQUIREMENTS,
     VERTEX_EDGE_REQUIREMENTS,
     VERTEX_VERTEX_REQUIREMENTS,
-    FloatRing,
+    RingView,
     edge_edge_decisions,
     turn_decisions,
     vertex_edge_decisions,
     vertex_vertex_decisions,
 )
+from exactcap.equilibrium import GraspKind
+from exactcap.float_kernel import value_of
 from exactcap.grasps import EdgeFeature, Feature, VertexFeature
 from exactcap.polygon import Polygon
 from exactcap.rationals import format_rational
@@ -56,7 +56,7 @@ class ExactReason:
 
 
 class ExactView:
-    """A polygon's exact ring shaped like the twin's :class:`FloatRing` (rationals inside)."""
+    """A polygon's exact ring as a :class:`~exactcap.decisions.RingView` of exact rationals."""
 
     def __init__(self, polygon: Polygon) -> None:
         ring = polygon.ring
@@ -67,7 +67,7 @@ class ExactView:
         k = np.arange(size)
         previous = (k - 1) % size
         self.polygon = polygon
-        self.ring = FloatRing(
+        self.ring = RingView(
             xs,
             ys,
             np.array(ring.user_vertex),

@@ -57,6 +57,7 @@ __all__ = [
     "evaluated_exactly",
     "exactly_evaluated_of",
     "inward_normal",
+    "product_tail",
     "reversed_normal",
     "static_bound",
     "value",
@@ -174,7 +175,7 @@ def _split(a: Any) -> tuple[Any, Any]:
     return high, a - high
 
 
-def _product_tail(a: Any, b: Any) -> tuple[Any, Any]:
+def product_tail(a: Any, b: Any) -> tuple[Any, Any]:
     """Dekker's TwoProduct: ``p = fl(a b)`` and the exact error ``a b - p`` (no overflow)."""
     p = a * b
     a_high, a_low = _split(a)
@@ -196,8 +197,8 @@ def evaluated_exactly(form: Form) -> Number:
         d2, t2 = _sum_tail(form.b1, -form.b2)
         d3, t3 = _sum_tail(form.c1, -form.c2)
         d4, t4 = _sum_tail(form.d1, -form.d2)
-        left, t5 = _product_tail(d1, d2)
-        right, t6 = _product_tail(d3, d4)
+        left, t5 = product_tail(d1, d2)
+        right, t6 = product_tail(d3, d4)
         total, t7 = _sum_tail(left, right if form.sign > 0 else -right)
         # A product is exact when both differences are, or when one difference is exactly
         # zero (then the other's rounding does not matter), and the product itself is.
@@ -207,11 +208,11 @@ def evaluated_exactly(form: Form) -> Number:
         return left_exact & right_exact & (t7 == 0) & np.isfinite(total) & representable
 
 
-def _product_exact(tail1: Any, tail2: Any, first: Any, second: Any, product_tail: Any) -> Any:
+def _product_exact(tail1: Any, tail2: Any, first: Any, second: Any, tail: Any) -> Any:
     zero_first = (first == 0) & (tail1 == 0)
     zero_second = (second == 0) & (tail2 == 0)
     both = (tail1 == 0) & (tail2 == 0)
-    return (both | zero_first | zero_second) & (product_tail == 0)
+    return (both | zero_first | zero_second) & (tail == 0)
 
 
 def _representable_product(product: Any, first: Any, second: Any) -> Any:

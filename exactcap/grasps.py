@@ -22,7 +22,10 @@ type 3 escapes by sliding. Stretching type 2 escapes by rotation about the conca
 
 The search tests every vertex pair, every vertex against every non-incident edge, and
 every pair of antiparallel edges (found by hashing directions): O(n**2) predicate calls,
-each O(1) integer operations, plus O(1) exact constructions per grasp found.
+each O(1) integer operations, plus O(1) exact constructions per grasp found. This is the
+unfiltered reference path; :func:`exactcap.analysis.analyse` reaches the same grasps
+through the vectorised, filtered engine (:mod:`exactcap.engine`), and the tests compare
+the two.
 """
 
 from __future__ import annotations
@@ -54,6 +57,10 @@ __all__ = [
     "StretchingChoice",
     "VertexFeature",
     "find_grasps",
+    "parallel_family",
+    "vertex_edge_grasp",
+    "vertex_pair_order",
+    "vertex_vertex_grasp",
 ]
 
 
@@ -149,68 +156,93 @@ def find_grasps(
     return [grasp for grasp in found if wanted(grasp)]
 
 
+def vertex_pair_order(ring: Ring, m: int, n: int) -> tuple[GraspType, int, int]:
+    """The type of a vertex-vertex grasp and its two ring vertices in output order.
+
+    The convex vertex first for type 5; otherwise the smaller user index first (this is
+    also the orientation in which type-1 intervals are computed).
+    """
+    reflex, user = ring.reflex, ring.user_vertex
+    if reflex[m] and reflex[n]:
+        grasp_type = GraspType.CONCAVE_CONCAVE
+    elif reflex[m] or reflex[n]:
+        grasp_type = GraspType.CONVEX_CONCAVE
+    else:
+        grasp_type = GraspType.CONVEX_CONVEX
+    if grasp_type is GraspType.CONVEX_CONCAVE:
+        first, second = (n, m) if reflex[m] else (m, n)
+    else:
+        first, second = (m, n) if user[m] < user[n] else (n, m)
+    return grasp_type, first, second
+
+
+def vertex_vertex_grasp(
+    ring: Ring, first: int, second: int, grasp_type: GraspType, kind: GraspKind,
+    interval: CapturingInterval | None,
+) -> Grasp:  # fmt: skip
+    """The grasp with fingers at ring vertices ``first`` and ``second`` (output order)."""
+    user = ring.user_vertex
+    dx, dy = ring.xs[second] - ring.xs[first], ring.ys[second] - ring.ys[first]
+    return Grasp(
+        grasp_type,
+        kind,
+        (VertexFeature(user[first]), VertexFeature(user[second])),
+        (ring.point(first), ring.point(second)),
+        None,
+        ring.frame.squared_length(dx * dx + dy * dy),
+        interval,
+    )
+
+
+def vertex_edge_grasp(
+    ring: Ring, m: int, j: int, kind: GraspKind, interval: CapturingInterval | None
+) -> Grasp:
+    """The grasp with fingers at ring vertex ``m`` and on ring edge ``j`` (at the foot)."""
+    size = len(ring.xs)
+    xs, ys = ring.xs, ring.ys
+    ax, ay = xs[j], ys[j]
+    dx, dy = xs[(j + 1) % size] - ax, ys[(j + 1) % size] - ay
+    foot_x, foot_y = foot_on_line(xs[m], ys[m], ax, ay, dx, dy)
+    concave = ring.reflex[m]
+    return Grasp(
+        GraspType.CONCAVE_EDGE if concave else GraspType.CONVEX_EDGE,
+        kind,
+        (
+            VertexFeature(ring.user_vertex[m]),
+            EdgeFeature(ring.user_edge_at(j, foot_x, foot_y), ring.user_chain[j]),
+        ),
+        (ring.point(m), ring.user_point(foot_x, foot_y)),
+        None,
+        squared_distance_to_line(xs[m], ys[m], ax, ay, dx, dy).to_fraction(ring.frame.scale**2),
+        interval,
+    )
+
+
 def _vertex_vertex_grasps(ring: Ring) -> Iterator[Grasp]:
     size = len(ring.xs)
-    reflex, user = ring.reflex, ring.user_vertex
     for m in range(size):
         for n in range(m + 1, size):
             kind = vertex_vertex_equilibrium(ring, m, n)
             if kind is None:
                 continue
-            if reflex[m] and reflex[n]:
-                grasp_type = GraspType.CONCAVE_CONCAVE
-            elif reflex[m] or reflex[n]:
-                grasp_type = GraspType.CONVEX_CONCAVE
-            else:
-                grasp_type = GraspType.CONVEX_CONVEX
-            if grasp_type is GraspType.CONVEX_CONCAVE:
-                first, second = (n, m) if reflex[m] else (m, n)
-            else:
-                first, second = (m, n) if user[m] < user[n] else (n, m)
+            grasp_type, first, second = vertex_pair_order(ring, m, n)
             interval = None
             if grasp_type is GraspType.CONCAVE_CONCAVE and kind is GraspKind.SQUEEZING:
                 interval = type1_interval(ring, first, second)
-            dx, dy = ring.xs[n] - ring.xs[m], ring.ys[n] - ring.ys[m]
-            yield Grasp(
-                grasp_type,
-                kind,
-                (VertexFeature(user[first]), VertexFeature(user[second])),
-                (ring.point(first), ring.point(second)),
-                None,
-                ring.frame.squared_length(dx * dx + dy * dy),
-                interval,
-            )
+            yield vertex_vertex_grasp(ring, first, second, grasp_type, kind, interval)
 
 
 def _vertex_edge_grasps(ring: Ring) -> Iterator[Grasp]:
     size = len(ring.xs)
-    xs, ys = ring.xs, ring.ys
     for m in range(size):
         for j in range(size):
             kind = vertex_edge_equilibrium(ring, m, j)
             if kind is None:
                 continue
-            ax, ay = xs[j], ys[j]
-            dx, dy = xs[(j + 1) % size] - ax, ys[(j + 1) % size] - ay
-            foot_x, foot_y = foot_on_line(xs[m], ys[m], ax, ay, dx, dy)
-            concave = ring.reflex[m]
             interval = None
-            if concave and kind is GraspKind.SQUEEZING:
+            if ring.reflex[m] and kind is GraspKind.SQUEEZING:
                 interval = type2_interval(ring, m, j)
-            yield Grasp(
-                GraspType.CONCAVE_EDGE if concave else GraspType.CONVEX_EDGE,
-                kind,
-                (
-                    VertexFeature(ring.user_vertex[m]),
-                    EdgeFeature(ring.user_edge_at(j, foot_x, foot_y), ring.user_chain[j]),
-                ),
-                (ring.point(m), ring.user_point(foot_x, foot_y)),
-                None,
-                squared_distance_to_line(xs[m], ys[m], ax, ay, dx, dy).to_fraction(
-                    ring.frame.scale**2
-                ),
-                interval,
-            )
+            yield vertex_edge_grasp(ring, m, j, kind, interval)
 
 
 def _primitive_direction(dx: int, dy: int) -> tuple[int, int]:
@@ -233,10 +265,10 @@ def _edge_edge_grasps(ring: Ring) -> Iterator[Grasp]:
                 if edge < other:
                     kind = edge_edge_equilibrium(ring, edge, other)
                     if kind is not None:
-                        yield _parallel_family(ring, edge, other, kind)
+                        yield parallel_family(ring, edge, other, kind)
 
 
-def _parallel_family(ring: Ring, a: int, b: int, kind: GraspKind) -> Grasp:
+def parallel_family(ring: Ring, a: int, b: int, kind: GraspKind) -> Grasp:
     """The type-3 family on antiparallel ring edges ``a`` and ``b`` (overlap known positive)."""
     size = len(ring.xs)
     xs, ys = ring.xs, ring.ys

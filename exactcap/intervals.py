@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Literal
+from typing import Any, Literal
 
 from exactcap.constructions import (
     RatioPair,
@@ -33,7 +33,16 @@ from exactcap.errors import InvariantError
 from exactcap.polygon import Ring
 from exactcap.radicals import nearest_float_sqrt, nearest_float_sqrt_difference
 
-__all__ = ["CapturingInterval", "DStarWitness", "type1_interval", "type2_interval"]
+__all__ = [
+    "CapturingInterval",
+    "DStarWitness",
+    "ScannedInterval",
+    "candidate_plan",
+    "interval_candidates",
+    "interval_from_witness",
+    "type1_interval",
+    "type2_interval",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,16 +91,47 @@ class CapturingInterval:
 
 
 # A candidate for D*^2: (squared distance, endpoint, ray apex, ray through, line edge, at apex),
-# ring indices; the witness object is built only for the winner.
+# ring indices (-1 where not applicable); the witness object is built only for the winner.
 _Candidate = tuple[RatioPair, int, int, int, int, bool]
 
 
-def _ray_candidates(ring: Ring, endpoint: int, apex: int) -> list[_Candidate]:
-    """Squared distances from ring vertex ``endpoint`` to both rays of ring vertex ``apex``."""
-    size = len(ring.xs)
+@dataclass(frozen=True, slots=True)
+class ScannedInterval:
+    """An interval found by scanning every candidate, with the winner's position."""
+
+    interval: CapturingInterval
+    witness_index: int
+
+
+def candidate_plan(size: int, shape: str, m: Any, other: Any) -> list[tuple[Any, Any, Any, Any]]:
+    """The candidates of IV-B in their fixed order: ``(endpoint, apex, through, line edge)``.
+
+    Type 1 (``shape="vertex-vertex"``, fingers at ring vertices ``m`` and ``other = n``):
+    ``n``'s neighbours against the two rays at ``m``, then ``m``'s neighbours against the
+    rays at ``n``. Type 2 (``other = j``, an edge): the ends of ``j`` against the rays at
+    ``m``, then ``m``'s neighbours against the line of ``j`` (``apex = -1``). Indices may
+    be ints or numpy arrays (the vectorised engine uses the same plan).
+    """
+    plan: list[tuple[Any, Any, Any, Any]] = []
+    if shape == "vertex-vertex":
+        n = other
+        for endpoint in ((n - 1) % size, (n + 1) % size):
+            plan += [(endpoint, m, through, -1) for through in ((m - 1) % size, (m + 1) % size)]
+        for endpoint in ((m - 1) % size, (m + 1) % size):
+            plan += [(endpoint, n, through, -1) for through in ((n - 1) % size, (n + 1) % size)]
+        return plan
+    j = other
+    for endpoint in (j, (j + 1) % size):
+        plan += [(endpoint, m, through, -1) for through in ((m - 1) % size, (m + 1) % size)]
+    for neighbour in ((m - 1) % size, (m + 1) % size):
+        plan.append((neighbour, -1, -1, j))
+    return plan
+
+
+def _candidate(ring: Ring, endpoint: int, apex: int, through: int, line: int) -> _Candidate:
     xs, ys = ring.xs, ring.ys
-    found = []
-    for through in ((apex - 1) % size, (apex + 1) % size):
+    size = len(xs)
+    if apex >= 0:
         nearest = squared_distance_to_ray(
             xs[endpoint],
             ys[endpoint],
@@ -100,24 +140,34 @@ def _ray_candidates(ring: Ring, endpoint: int, apex: int) -> list[_Candidate]:
             xs[through] - xs[apex],
             ys[through] - ys[apex],
         )
-        found.append((nearest.squared, endpoint, apex, through, -1, nearest.at_apex))
-    return found
+        return (nearest.squared, endpoint, apex, through, -1, nearest.at_apex)
+    a, b = line, (line + 1) % size
+    squared = squared_distance_to_line(
+        xs[endpoint], ys[endpoint], xs[a], ys[a], xs[b] - xs[a], ys[b] - ys[a]
+    )
+    return (squared, endpoint, -1, -1, line, False)
 
 
-def _interval_of_smallest(
-    ring: Ring, lo_squared: Fraction, candidates: list[_Candidate], line_edge: int = -1
-) -> CapturingInterval:
-    """The interval whose ``D*^2`` is the first least candidate (candidates in fixed order)."""
-    best = candidates[0]
-    for candidate in candidates[1:]:
-        if candidate[0].less_than(best[0]):
-            best = candidate
-    squared, endpoint, apex, through, _, at_apex = best
+def _lo_squared(ring: Ring, shape: str, m: int, other: int) -> Fraction:
+    xs, ys = ring.xs, ring.ys
+    if shape == "vertex-vertex":
+        dx, dy = xs[other] - xs[m], ys[other] - ys[m]
+        return ring.frame.squared_length(dx * dx + dy * dy)
+    size = len(xs)
+    a, b = other, (other + 1) % size
+    pair = squared_distance_to_line(xs[m], ys[m], xs[a], ys[a], xs[b] - xs[a], ys[b] - ys[a])
+    return pair.to_fraction(ring.frame.scale**2)
+
+
+def _build(ring: Ring, shape: str, m: int, other: int, best: _Candidate) -> CapturingInterval:
+    lo_squared = _lo_squared(ring, shape, m, other)
+    squared, endpoint, apex, through, line, at_apex = best
     hi_squared = squared.to_fraction(ring.frame.scale**2)
     # Both are over scale**2, so compare the frame values by cross-multiplication.
-    lo_numerator, lo_denominator = lo_squared.numerator, lo_squared.denominator
-    hi_numerator, hi_denominator = hi_squared.numerator, hi_squared.denominator
-    if hi_numerator * lo_denominator <= lo_numerator * hi_denominator:
+    if (
+        hi_squared.numerator * lo_squared.denominator
+        <= lo_squared.numerator * hi_squared.denominator
+    ):
         raise InvariantError(
             f"D*^2 = {hi_squared} <= |mn|^2 = {lo_squared}: contradicts Lemma 1 (a bug)"
         )
@@ -130,8 +180,33 @@ def _interval_of_smallest(
             "apex" if at_apex else "perpendicular",
         )
     else:
-        witness = DStarWitness(user[endpoint], None, line_edge, "perpendicular")
+        xs, ys = ring.xs, ring.ys
+        size = len(xs)
+        a, b = other, (other + 1) % size
+        foot = foot_on_line(xs[m], ys[m], xs[a], ys[a], xs[b] - xs[a], ys[b] - ys[a])
+        witness = DStarWitness(
+            user[endpoint], None, ring.user_edge_at(line, *foot), "perpendicular"
+        )
     return CapturingInterval(lo_squared, hi_squared, witness)
+
+
+def interval_candidates(ring: Ring, shape: str, m: int, other: int) -> ScannedInterval:
+    """The interval by scanning every candidate exactly; the first least one is ``D*``."""
+    plan = candidate_plan(len(ring.xs), shape, m, other)
+    best_index, best = 0, _candidate(ring, *plan[0])
+    for index, entry in enumerate(plan[1:], start=1):
+        candidate = _candidate(ring, *entry)
+        if candidate[0].less_than(best[0]):
+            best_index, best = index, candidate
+    return ScannedInterval(_build(ring, shape, m, other, best), best_index)
+
+
+def interval_from_witness(
+    ring: Ring, shape: str, m: int, other: int, witness_index: int
+) -> CapturingInterval:
+    """The interval whose ``D*`` is the candidate at ``witness_index`` (certified elsewhere)."""
+    entry = candidate_plan(len(ring.xs), shape, m, other)[witness_index]
+    return _build(ring, shape, m, other, _candidate(ring, *entry))
 
 
 def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:
@@ -141,15 +216,7 @@ def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:
     before and after in ring order, the ray before the ray after); the first least one is
     the witness.
     """
-    size = len(ring.xs)
-    candidates: list[_Candidate] = []
-    for endpoint in ((n - 1) % size, (n + 1) % size):
-        candidates += _ray_candidates(ring, endpoint, m)
-    for endpoint in ((m - 1) % size, (m + 1) % size):
-        candidates += _ray_candidates(ring, endpoint, n)
-    dx, dy = ring.xs[n] - ring.xs[m], ring.ys[n] - ring.ys[m]
-    lo_squared = ring.frame.squared_length(dx * dx + dy * dy)
-    return _interval_of_smallest(ring, lo_squared, candidates)
+    return interval_candidates(ring, "vertex-vertex", m, n).interval
 
 
 def type2_interval(ring: Ring, m: int, j: int) -> CapturingInterval:
@@ -158,17 +225,4 @@ def type2_interval(ring: Ring, m: int, j: int) -> CapturingInterval:
     Candidates: edge j's ends a, b against M', then m's neighbours against the line of j.
     The line is named by the user edge of edge j's chain that holds the grasp's foot.
     """
-    size = len(ring.xs)
-    xs, ys = ring.xs, ring.ys
-    a, b = j, (j + 1) % size
-    candidates: list[_Candidate] = []
-    for endpoint in (a, b):
-        candidates += _ray_candidates(ring, endpoint, m)
-    dx, dy = xs[b] - xs[a], ys[b] - ys[a]
-    line_edge = ring.user_edge_at(j, *foot_on_line(xs[m], ys[m], xs[a], ys[a], dx, dy))
-    for neighbour in ((m - 1) % size, (m + 1) % size):
-        squared = squared_distance_to_line(xs[neighbour], ys[neighbour], xs[a], ys[a], dx, dy)
-        candidates.append((squared, neighbour, -1, -1, j, False))
-    lo_pair = squared_distance_to_line(xs[m], ys[m], xs[a], ys[a], dx, dy)
-    lo_squared = lo_pair.to_fraction(ring.frame.scale**2)
-    return _interval_of_smallest(ring, lo_squared, candidates, line_edge)
+    return interval_candidates(ring, "vertex-edge", m, j).interval

@@ -10,18 +10,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon, analyse
-from exactcap.float_kernel import value_of
-from exactcap.float_twin import (
+from exactcap.decisions import (
     EDGE_EDGE_REQUIREMENTS,
     VERTEX_EDGE_REQUIREMENTS,
     VERTEX_VERTEX_REQUIREMENTS,
     edge_edge_decisions,
-    float_analyse,
-    float_ring,
     satisfied,
     vertex_edge_decisions,
     vertex_vertex_decisions,
 )
+from exactcap.float_kernel import value_of
+from exactcap.float_twin import float_analyse, float_ring
 from exactcap.strategies import (
     notched_rectangles,
     simple_polygons,

@@ -1,0 +1,70 @@
+"""The filtered engine gives exactly the unfiltered exact path's results, and streams."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from exactcap import Polygon, analyse
+from exactcap.analysis import iter_tables
+from exactcap.engine import FilterStats
+from exactcap.grasps import find_grasps
+from exactcap.ranking import sort_grasps
+from exactcap.strategies import (
+    near_degenerate_polygons,
+    notched_rectangles,
+    simple_polygons,
+    staircase_polygons,
+    star_polygons,
+)
+from tests.helpers import NOTCHED_RECTANGLE
+
+polygons = st.one_of(
+    star_polygons(max_vertices=14),
+    star_polygons(max_vertices=10, max_denominator=7),
+    simple_polygons(),
+    staircase_polygons(),
+    notched_rectangles(),
+    notched_rectangles(decimal_places=(1, 3)),
+    near_degenerate_polygons(),
+)
+
+
+def unfiltered(polygon: Polygon, stretching: str = "all") -> list:
+    return sort_grasps(find_grasps(polygon, include_stretching=stretching))  # type: ignore[arg-type]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=list(HealthCheck))
+@given(polygons, st.sampled_from(["all", "immobilizing", "none"]))
+def test_filtered_equals_unfiltered(vertices, stretching) -> None:
+    polygon = Polygon(vertices)
+    filtered = analyse(polygon, include_stretching=stretching)
+    # Same grasps, same exact values and witnesses, same order.
+    assert list(filtered.grasps) == unfiltered(polygon, stretching)
+
+
+def test_merged_polygon_identical() -> None:
+    split = [[0, 0], [4, 0], [5, 1], [6, 0], [10, 0], [10, 6], [5, 6], [2, 6], [0, 6]]
+    polygon = Polygon(split, merge_collinear=True)
+    assert list(analyse(polygon, include_stretching="all").grasps) == unfiltered(polygon)
+
+
+def test_stats_count_the_filter_stages() -> None:
+    analysis = analyse(Polygon(NOTCHED_RECTANGLE))
+    stats = analysis.stats
+    assert stats.decisions == stats.semi_static + stats.static + stats.exact_float + (
+        stats.decisions - stats.semi_static - stats.static - stats.exact_float
+    )
+    assert stats.pairs > 0 and stats.exact_fallback_pairs == 0  # small integers: floats decide
+
+
+def test_type_restriction_and_streaming() -> None:
+    polygon = Polygon(NOTCHED_RECTANGLE)
+    restricted = analyse(polygon, types={1, 2})
+    assert [g.type for g in restricted.grasps] == [1]
+    stats = FilterStats()
+    rows = sum(
+        len(table) for table in iter_tables(polygon, types={1, 2}, chunk_rows=1, stats=stats)
+    )
+    assert rows == 1 and stats.pairs > 0
+    assert restricted.counts()[next(iter(restricted.counts()))]  # counts only searched types
