@@ -133,7 +133,10 @@ class FloatAnalysis:
     @property
     def grasps(self) -> tuple[FloatGrasp, ...]:
         if self._grasps is None:
-            self._grasps = tuple(_materialise(self.ring, self._rows, i) for i in range(len(self)))
+            with np.errstate(all="ignore"):  # overflowing doubles are the twin's to show
+                self._grasps = tuple(
+                    _materialise(self.ring, self._rows, i) for i in range(len(self))
+                )
         return self._grasps
 
     @property
