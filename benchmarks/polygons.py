@@ -21,3 +21,25 @@ def random_star_polygon(n: int, seed: int = 0, radius: int = 10**6) -> list[tupl
         r = rng.uniform(radius / 4, radius)
         points.append((round(r * math.cos(angle)), round(r * math.sin(angle))))
     return points
+
+
+def comb_polygon(n: int) -> list[tuple[int, int]]:
+    """A comb-like polygon of about ``n`` vertices: facing rows of notches.
+
+    A rectangle whose bottom edge carries ``k`` Lambda-notches and whose top edge carries
+    ``k`` V-notches straight above them (``n = 6k + 4``): every notch apex is a concave
+    vertex facing the other row, so type-1 and type-2 grasps number Theta(n**2), and the
+    notches' 45-degree sides put many directions exactly on cone rays (exact ties).
+    """
+    k = max(1, (n - 4) // 6)
+    height = 4 * k
+    bottom = [(0, 0)]
+    for i in range(k):
+        x = 4 * i
+        bottom += [(x + 1, 0), (x + 2, 1), (x + 3, 0)]
+    top = []
+    for i in reversed(range(k)):  # right to left along the top
+        x = 4 * i
+        top += [(x + 3, height), (x + 2, height - 1), (x + 1, height)]
+    width = 4 * k
+    return [*bottom, (width, 0), (width, height), *top, (0, height)]

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import cmp_to_key
 
 import numpy as np
@@ -33,6 +34,7 @@ from exactcap.engine import (
 from exactcap.equilibrium import GraspKind
 from exactcap.grasp_table import SHAPES, GraspList, GraspTable
 from exactcap.grasps import GraspType, StretchingChoice
+from exactcap.intervals import squared_ends
 from exactcap.polygon import Polygon, Ring
 from exactcap.radicals import compare_sqrt_differences, nearest_float
 
@@ -305,16 +307,64 @@ def _rank(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> 
     return np.concatenate(pieces)
 
 
-def _exactly_sorted(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> list[int]:
-    def wider_first(a: int, b: int) -> int:
-        ia, ib = table.interval(ring, a), table.interval(ring, b)
-        assert ia is not None and ib is not None
-        by_width = compare_sqrt_differences(
-            ib.hi_squared, ib.lo_squared, ia.hi_squared, ia.lo_squared
-        )
-        if by_width:
-            return by_width
-        ka, kb = tuple(int(v) for v in keys[a]), tuple(int(v) for v in keys[b])
-        return int(ka > kb) - int(ka < kb)
+def _exact_pairs(
+    ring: Ring, table: GraspTable, rows: np.ndarray
+) -> list[tuple[Fraction, Fraction]]:
+    """Exact ``(lo^2, hi^2)`` of rows, in frame units.
 
-    return sorted((int(r) for r in rows), key=cmp_to_key(wider_first))
+    A point enclosure (low == high) is only ever produced for a value the engine proved
+    exact, so such floats are taken as they are (one numpy pass); the other rows are
+    computed from their witnesses in integers.
+    """
+    lo2, hi2 = table.lo2[rows], table.hi2[rows]
+    points = (lo2[:, 0] == lo2[:, 1]) & (hi2[:, 0] == hi2[:, 1])
+    scale2 = ring.frame.scale**2
+    pairs: list[tuple[Fraction, Fraction]] = []
+    for position, row in enumerate(int(r) for r in rows):
+        known = table.exact.get(row)
+        if known is not None:
+            pairs.append((known.lo_squared * scale2, known.hi_squared * scale2))
+        elif points[position]:
+            # Floats hash and compare equal to the rationals they are, so they can key
+            # the same groups as Fractions; they become Fractions only for comparisons.
+            pairs.append((float(lo2[position, 0]), float(hi2[position, 0])))  # type: ignore[arg-type]
+        else:
+            pairs.append(
+                squared_ends(
+                    ring,
+                    SHAPES[int(table.shape[row])],
+                    int(table.first[row]),
+                    int(table.second[row]),
+                    int(table.witness[row]),
+                )
+            )
+    return pairs
+
+
+def _exactly_sorted(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> list[int]:
+    """A cluster of overlapping enclosures, ordered exactly: widest first, ties by key.
+
+    Rows with the same exact ``(lo^2, hi^2)`` have the same width without any comparison
+    (symmetric shapes produce many), so only distinct pairs are compared with square
+    roots; rows within a pair are ordered by key.
+    """
+    groups: dict[tuple[Fraction, Fraction], list[int]] = {}
+    for row, pair in zip(rows.tolist(), _exact_pairs(ring, table, rows), strict=True):
+        groups.setdefault(pair, []).append(row)
+
+    def wider_first(a: tuple[Fraction, Fraction], b: tuple[Fraction, Fraction]) -> int:
+        (lo_a, hi_a), (lo_b, hi_b) = (tuple(map(Fraction, a)), tuple(map(Fraction, b)))
+        return compare_sqrt_differences(hi_b, lo_b, hi_a, lo_a)
+
+    # Distinct pairs in width order; equal widths (different pairs) merge before keying.
+    pairs = sorted(groups, key=cmp_to_key(wider_first))
+    ordered: list[int] = []
+    start = 0
+    while start < len(pairs):
+        end = start + 1
+        while end < len(pairs) and wider_first(pairs[start], pairs[end]) == 0:
+            end += 1
+        tied = np.array([row for pair in pairs[start:end] for row in groups[pair]], dtype=np.int64)
+        ordered += tied[np.lexsort(keys[tied].T[::-1])].tolist()
+        start = end
+    return ordered

@@ -89,10 +89,16 @@ _UNCERTIFIED = 2
 
 @dataclass
 class FilterStats:
-    """How the exact policy decided: by which filter stage, and how often it fell back."""
+    """How the exact policy decided: by which filter stage, and how often it fell back.
+
+    ``small_integers`` counts decisions certified wholesale because every coordinate is an
+    integer of at most ``2**24`` in the frame (then every float operation of a form is
+    exact); the other stages count decisions each certified.
+    """
 
     pairs: int = 0
     decisions: int = 0
+    small_integers: int = 0
     semi_static: int = 0
     static: int = 0
     exact_float: int = 0
@@ -216,6 +222,11 @@ class ExactPolicy:
             self.semi_static_difference = (
                 2.0 * form_bound + 17.0 * UNIT_ROUNDOFF * largest * largest
             ) * (1.0 + 2.0**-30)
+        # Frame integers of magnitude <= 2**24: differences < 2**25, products < 2**50, a
+        # form's sum < 2**51 and a difference of two forms < 2**52, all exact in doubles.
+        self.small_integers = bool(
+            np.all(self.flags_x) and np.all(self.flags_y) and largest <= 2.0**24
+        )
         self.stats = FilterStats()
 
     def certified_signs(
@@ -237,6 +248,10 @@ class ExactPolicy:
             else self.semi_static_form
         )
         self.stats.decisions += count
+        if self.small_integers:
+            self.stats.small_integers += count
+            exact_signs: np.ndarray = np.sign(values).astype(np.int8)
+            return exact_signs
         with np.errstate(all="ignore"):
             clear = np.abs(values) > bound
             signs: np.ndarray = np.sign(values).astype(np.int8)
@@ -609,20 +624,31 @@ def _candidate_enclosures(
                 assert isinstance(policy, ExactPolicy)
                 flags = ray_candidate_forms(policy.flags_x, policy.flags_y, endpoint, apex, through)
                 sign = policy.certified_signs(branch, flags[0], np.atleast_1d(branch_value))
-                apex_bound = bound_of(apex_distance2)
-                p_low, p_high = _enclosure_of_quotient(
-                    c, bound_of(cross), length, bound_of(length2)
-                )
-                a_low = (apex_value - apex_bound) * (1 - 2 * UNIT_ROUNDOFF)
-                a_high = (apex_value + apex_bound) * (1 + 2 * UNIT_ROUNDOFF)
-                if exact_points:
-                    apex_exact = _point_if_exact(policy, (apex_distance2,), (flags[1],))
-                    a_low = np.where(apex_exact, apex_value, a_low)
-                    a_high = np.where(apex_exact, apex_value, a_high)
-                    perp_exact = _point_if_exact(policy, (cross, length2), (flags[2], flags[3]))
-                    perp_exact &= _quotient_exact(c, length)
-                    p_low = np.where(perp_exact, c * c / length, p_low)
-                    p_high = np.where(perp_exact, c * c / length, p_high)
+                quotient = c * c / length
+                if policy.small_integers:
+                    # Every form is exact; only c * c / L rounds (twice).
+                    a_low = a_high = apex_value
+                    p_low = quotient * (1 - 3 * UNIT_ROUNDOFF)
+                    p_high = quotient * (1 + 3 * UNIT_ROUNDOFF)
+                    if exact_points:
+                        perp_exact = _quotient_exact(c, length)
+                        p_low = np.where(perp_exact, quotient, p_low)
+                        p_high = np.where(perp_exact, quotient, p_high)
+                else:
+                    apex_bound = bound_of(apex_distance2)
+                    p_low, p_high = _enclosure_of_quotient(
+                        c, bound_of(cross), length, bound_of(length2)
+                    )
+                    a_low = (apex_value - apex_bound) * (1 - 2 * UNIT_ROUNDOFF)
+                    a_high = (apex_value + apex_bound) * (1 + 2 * UNIT_ROUNDOFF)
+                    if exact_points:
+                        apex_exact = _point_if_exact(policy, (apex_distance2,), (flags[1],))
+                        a_low = np.where(apex_exact, apex_value, a_low)
+                        a_high = np.where(apex_exact, apex_value, a_high)
+                        perp_exact = _point_if_exact(policy, (cross, length2), (flags[2], flags[3]))
+                        perp_exact &= _quotient_exact(c, length)
+                        p_low = np.where(perp_exact, quotient, p_low)
+                        p_high = np.where(perp_exact, quotient, p_high)
                 apex_side = sign <= 0  # certified non-positive projection: the apex
                 perp_side = sign == 1
                 low = np.where(
@@ -644,13 +670,23 @@ def _candidate_enclosures(
                     highs_out.append(np.broadcast_to(point, (count,)))
                     continue
                 assert isinstance(policy, ExactPolicy)
-                low, high = _enclosure_of_quotient(c, bound_of(cross), length, bound_of(length2))
-                if exact_points:
-                    flags_line = line_candidate_forms(
-                        policy.flags_x, policy.flags_y, endpoint, line, (line + 1) % size
+                if policy.small_integers:
+                    quotient = c * c / length
+                    low, high = (
+                        quotient * (1 - 3 * UNIT_ROUNDOFF),
+                        quotient * (1 + 3 * UNIT_ROUNDOFF),
                     )
-                    exact_line = _point_if_exact(policy, (cross, length2), flags_line)
-                    exact_line &= _quotient_exact(c, length)
+                else:
+                    low, high = _enclosure_of_quotient(
+                        c, bound_of(cross), length, bound_of(length2)
+                    )
+                if exact_points:
+                    exact_line = _quotient_exact(c, length)
+                    if not policy.small_integers:
+                        flags_line = line_candidate_forms(
+                            policy.flags_x, policy.flags_y, endpoint, line, (line + 1) % size
+                        )
+                        exact_line &= _point_if_exact(policy, (cross, length2), flags_line)
                     low = np.where(exact_line, c * c / length, low)
                     high = np.where(exact_line, c * c / length, high)
             lows_out.append(np.broadcast_to(low, (count,)))
@@ -671,7 +707,7 @@ def _lo_squared(
             w = difference(xs, ys, other, m)
             form = dot_form(w, w)
             v = value(form)
-            if not exact_policy:
+            if not exact_policy or policy.small_integers:  # type: ignore[union-attr]
                 return np.vstack([v, v]).T
             bound = bound_of(form)
             return np.vstack(
@@ -682,5 +718,8 @@ def _lo_squared(
         if not exact_policy:
             v = c * c / length
             return np.vstack([v, v]).T
+        if policy.small_integers:  # type: ignore[union-attr]
+            v = c * c / length
+            return np.vstack([v * (1 - 3 * UNIT_ROUNDOFF), v * (1 + 3 * UNIT_ROUNDOFF)]).T
         low, high = _enclosure_of_quotient(c, bound_of(cross), length, bound_of(length2))
         return np.vstack([low, high]).T

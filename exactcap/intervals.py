@@ -37,9 +37,11 @@ __all__ = [
     "CapturingInterval",
     "DStarWitness",
     "ScannedInterval",
+    "candidate_entry",
     "candidate_plan",
     "interval_candidates",
     "interval_from_witness",
+    "squared_ends",
     "type1_interval",
     "type2_interval",
 ]
@@ -201,12 +203,43 @@ def interval_candidates(ring: Ring, shape: str, m: int, other: int) -> ScannedIn
     return ScannedInterval(_build(ring, shape, m, other, best), best_index)
 
 
+def candidate_entry(
+    size: int, shape: str, m: int, other: int, index: int
+) -> tuple[int, int, int, int]:
+    """Entry ``index`` of :func:`candidate_plan`, without building the whole plan."""
+    if shape == "vertex-vertex":
+        group, side = divmod(index, 2)
+        apex, far = (m, other) if group < 2 else (other, m)
+        endpoint = (far - 1) % size if group % 2 == 0 else (far + 1) % size
+        through = (apex - 1) % size if side == 0 else (apex + 1) % size
+        return (endpoint, apex, through, -1)
+    if index < 4:
+        group, side = divmod(index, 2)
+        endpoint = other if group == 0 else (other + 1) % size
+        through = (m - 1) % size if side == 0 else (m + 1) % size
+        return (endpoint, m, through, -1)
+    neighbour = (m - 1) % size if index == 4 else (m + 1) % size
+    return (neighbour, -1, -1, other)
+
+
 def interval_from_witness(
     ring: Ring, shape: str, m: int, other: int, witness_index: int
 ) -> CapturingInterval:
     """The interval whose ``D*`` is the candidate at ``witness_index`` (certified elsewhere)."""
-    entry = candidate_plan(len(ring.xs), shape, m, other)[witness_index]
+    entry = candidate_entry(len(ring.xs), shape, m, other, witness_index)
     return _build(ring, shape, m, other, _candidate(ring, *entry))
+
+
+def squared_ends(
+    ring: Ring, shape: str, m: int, other: int, witness_index: int
+) -> tuple[Fraction, Fraction]:
+    """``(|mn|^2, D*^2)`` in frame units, exactly, from the witness (no checks, no names)."""
+    entry = candidate_entry(len(ring.xs), shape, m, other, witness_index)
+    squared = _candidate(ring, *entry)[0]
+    scale2 = ring.frame.scale**2
+    return _lo_squared(ring, shape, m, other) * scale2, Fraction(
+        squared.numerator, squared.denominator
+    )
 
 
 def type1_interval(ring: Ring, m: int, n: int) -> CapturingInterval:

@@ -68,3 +68,13 @@ def test_type_restriction_and_streaming() -> None:
     )
     assert rows == 1 and stats.pairs > 0
     assert restricted.counts()[next(iter(restricted.counts()))]  # counts only searched types
+
+
+def test_candidate_entry_matches_the_plan() -> None:
+    from exactcap.intervals import candidate_entry, candidate_plan
+
+    for shape, count in (("vertex-vertex", 8), ("vertex-edge", 6)):
+        for m, other in ((3, 7), (0, 9), (9, 4)):
+            plan = candidate_plan(10, shape, m, other)
+            assert len(plan) == count
+            assert [candidate_entry(10, shape, m, other, i) for i in range(count)] == plan
