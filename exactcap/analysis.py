@@ -30,6 +30,7 @@ from exactcap.engine import (
     enumerate_pairs,
     grasp_types,
     interval_block,
+    plan_for_types,
 )
 from exactcap.equilibrium import GraspKind
 from exactcap.grasp_table import SHAPES, GraspList, GraspTable
@@ -41,6 +42,8 @@ from exactcap.radicals import compare_sqrt_differences, nearest_float
 __all__ = ["Analysis", "analyse", "iter_tables"]
 
 _ALL_TYPES = frozenset(int(t) for t in GraspType)
+#: Ring rows per block: bounds the engine's temporaries (intervals of one block at a time).
+_CHUNK_ROWS = 64
 
 
 @dataclass(frozen=True)
@@ -148,17 +151,6 @@ def _block_table(
     return GraspTable(shape, first, second, kinds, types, witness, lo2, hi2, exact)
 
 
-def _plan(types: frozenset[int]) -> tuple[tuple[str, ...], bool]:
-    shapes = []
-    if types & {1, 5, 6}:
-        shapes.append("vertex-vertex")
-    if types & {2, 4}:
-        shapes.append("vertex-edge")
-    if 3 in types:
-        shapes.append("edge-edge")
-    return tuple(shapes), types <= {1, 2}
-
-
 def iter_tables(
     polygon: Polygon,
     *,
@@ -179,7 +171,7 @@ def iter_tables(
         raise ValueError(f"types must be among 1..6, got {sorted(allowed)}")
     ring = polygon.ring
     policy = ExactPolicy(ring)
-    shapes, concave_only = _plan(allowed)
+    shapes, concave_only = plan_for_types(allowed)
     classes = antiparallel_classes(ring) if "edge-edge" in shapes else None
     for block in enumerate_pairs(
         policy,
@@ -213,7 +205,7 @@ def analyse(
             polygon,
             include_stretching=include_stretching,
             types=allowed,
-            chunk_rows=1 << 30,
+            chunk_rows=_CHUNK_ROWS,
             stats=stats,
         )
     )
@@ -268,9 +260,13 @@ def _width_enclosures(
     lo2 = table.lo2[rows].copy()
     hi2 = table.hi2[rows].copy()
     scale2 = ring.frame.scale**2
-    for position, row in enumerate(rows):
-        exact = table.exact.get(int(row))
-        if exact is not None:
+    if table.exact:
+        position_of = np.full(len(table), -1, dtype=np.int64)
+        position_of[rows] = np.arange(len(rows))
+        for row, exact in table.exact.items():
+            position = position_of[row]
+            if position < 0:
+                continue
             for target, value in ((lo2, exact.lo_squared), (hi2, exact.hi_squared)):
                 nearest = nearest_float(value * scale2)
                 target[position] = (np.nextafter(nearest, -np.inf), np.nextafter(nearest, np.inf))
@@ -298,13 +294,10 @@ def _rank(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> 
     running_low = np.minimum.accumulate(low)
     starts = np.flatnonzero(np.concatenate([[True], high[1:] < running_low[:-1]]))
     ends = np.concatenate([starts[1:], [len(rows)]])
-    pieces = []
-    for start, end in zip(starts, ends, strict=True):
-        cluster = rows[start:end]
-        if len(cluster) > 1:
-            cluster = np.array(_exactly_sorted(ring, table, keys, cluster), dtype=np.int64)
-        pieces.append(cluster)
-    return np.concatenate(pieces)
+    # Singleton clusters are already in their place; only the others need exact work.
+    for start, end in zip(starts[ends - starts > 1], ends[ends - starts > 1], strict=True):
+        rows[start:end] = _exactly_sorted(ring, table, keys, rows[start:end])
+    return rows
 
 
 def _exact_pairs(
@@ -312,22 +305,15 @@ def _exact_pairs(
 ) -> list[tuple[Fraction, Fraction]]:
     """Exact ``(lo^2, hi^2)`` of rows, in frame units.
 
-    A point enclosure (low == high) is only ever produced for a value the engine proved
-    exact, so such floats are taken as they are (one numpy pass); the other rows are
-    computed from their witnesses in integers.
+    Rows the exact fallback computed come from ``table.exact``; the others are computed
+    from their witnesses in integers.
     """
-    lo2, hi2 = table.lo2[rows], table.hi2[rows]
-    points = (lo2[:, 0] == lo2[:, 1]) & (hi2[:, 0] == hi2[:, 1])
     scale2 = ring.frame.scale**2
     pairs: list[tuple[Fraction, Fraction]] = []
-    for position, row in enumerate(int(r) for r in rows):
+    for row in (int(r) for r in rows):
         known = table.exact.get(row)
         if known is not None:
             pairs.append((known.lo_squared * scale2, known.hi_squared * scale2))
-        elif points[position]:
-            # Floats hash and compare equal to the rationals they are, so they can key
-            # the same groups as Fractions; they become Fractions only for comparisons.
-            pairs.append((float(lo2[position, 0]), float(hi2[position, 0])))  # type: ignore[arg-type]
         else:
             pairs.append(
                 squared_ends(
@@ -346,14 +332,30 @@ def _exactly_sorted(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.nd
 
     Rows with the same exact ``(lo^2, hi^2)`` have the same width without any comparison
     (symmetric shapes produce many), so only distinct pairs are compared with square
-    roots; rows within a pair are ordered by key.
+    roots; rows within a pair are ordered by key. Rows whose enclosures are points (values
+    the engine proved exact) are grouped in one numpy pass.
     """
+    lo2, hi2 = table.lo2[rows], table.hi2[rows]
+    points = (lo2[:, 0] == lo2[:, 1]) & (hi2[:, 0] == hi2[:, 1])
+    for row in table.exact:
+        points &= rows != row
     groups: dict[tuple[Fraction, Fraction], list[int]] = {}
-    for row, pair in zip(rows.tolist(), _exact_pairs(ring, table, rows), strict=True):
+    point_rows = rows[points]
+    if len(point_rows):
+        values = np.stack([lo2[points, 0], hi2[points, 0]], axis=1)
+        distinct, inverse = np.unique(values, axis=0, return_inverse=True)
+        order = np.argsort(inverse, kind="stable")
+        bounds = np.searchsorted(inverse[order], np.arange(len(distinct) + 1))
+        for index, (low, high) in enumerate(distinct.tolist()):
+            members = point_rows[order[bounds[index] : bounds[index + 1]]].tolist()
+            groups.setdefault((Fraction(low), Fraction(high)), []).extend(members)
+    for row, pair in zip(
+        rows[~points].tolist(), _exact_pairs(ring, table, rows[~points]), strict=True
+    ):
         groups.setdefault(pair, []).append(row)
 
     def wider_first(a: tuple[Fraction, Fraction], b: tuple[Fraction, Fraction]) -> int:
-        (lo_a, hi_a), (lo_b, hi_b) = (tuple(map(Fraction, a)), tuple(map(Fraction, b)))
+        (lo_a, hi_a), (lo_b, hi_b) = a, b
         return compare_sqrt_differences(hi_b, lo_b, hi_a, lo_a)
 
     # Distinct pairs in width order; equal widths (different pairs) merge before keying.

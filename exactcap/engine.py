@@ -80,6 +80,7 @@ __all__ = [
     "enumerate_pairs",
     "exact_view",
     "interval_block",
+    "plan_for_types",
 ]
 
 KINDS = (GraspKind.SQUEEZING, GraspKind.STRETCHING)
@@ -291,6 +292,20 @@ class ExactPolicy:
     ) -> dict[GraspKind, np.ndarray]:
         ring = self.ring
         decisions = build(ring.xs, ring.ys, ring, row, columns)
+        count = len(columns)
+        self.stats.pairs += count
+        if self.small_integers:
+            # Every float sign is the exact sign (see __init__): decide as the twin does.
+            self.stats.decisions += count * len(decisions)
+            self.stats.small_integers += count * len(decisions)
+            float_values = {name: value_of(d) for name, d in decisions.items()}
+            fast: dict[GraspKind, np.ndarray] = {}
+            for kind in KINDS:
+                mask: Any = np.ones(count, dtype=bool)
+                for name, needs in requirements.items():
+                    mask = mask & satisfied(float_values[name], needs[kind], 0.0)
+                fast[kind] = mask
+            return fast
         flag_cache: list[dict[str, Decision]] = []
 
         def flags_of(name: str) -> Callable[[], Decision]:
@@ -301,8 +316,6 @@ class ExactPolicy:
 
             return build_flags
 
-        count = len(columns)
-        self.stats.pairs += count
         signs = {}
         with np.errstate(all="ignore"):
             for name, decision in decisions.items():
@@ -414,6 +427,18 @@ def enumerate_pairs(
             _concat(cols_out, np.int64),
             _concat(kinds_out, np.int8),
         )
+
+
+def plan_for_types(types: frozenset[int]) -> tuple[tuple[str, ...], bool]:
+    """Which pair shapes the given grasp types need, and whether concave vertices suffice."""
+    shapes = []
+    if types & {1, 5, 6}:
+        shapes.append("vertex-vertex")
+    if types & {2, 4}:
+        shapes.append("vertex-edge")
+    if 3 in types:
+        shapes.append("edge-edge")
+    return tuple(shapes), types <= {1, 2}
 
 
 def antiparallel_classes(ring: Ring) -> dict[int, np.ndarray]:
@@ -601,14 +626,12 @@ def _candidate_enclosures(
     xs, ys = ring.xs, ring.ys
     count = len(m)
     exact_policy = isinstance(policy, ExactPolicy)
-    lows_out: list[np.ndarray] = []
-    highs_out: list[np.ndarray] = []
-    keys_out: list[np.ndarray] = []
+    plan = candidate_plan(size, shape, m, other)
+    lows_out = np.empty((len(plan), count))
+    highs_out = np.empty((len(plan), count))
+    keys_out = -1 - np.arange(len(plan), dtype=np.int64)[:, None] * np.ones(count, dtype=np.int64)
     with np.errstate(all="ignore"):
-        for index, (endpoint, apex, through, line) in enumerate(
-            candidate_plan(size, shape, m, other)
-        ):
-            keys_out.append(np.full(count, -1 - index, dtype=np.int64))
+        for index, (endpoint, apex, through, line) in enumerate(plan):
             if not (isinstance(apex, int) and apex == -1):
                 branch, apex_distance2, cross, length2 = ray_candidate_forms(
                     xs, ys, endpoint, apex, through
@@ -617,9 +640,9 @@ def _candidate_enclosures(
                 c, length = value(cross), value(length2)
                 apex_value = value(apex_distance2)
                 if not exact_policy:
-                    point = np.where(branch_value <= 0, apex_value, c * c / length)
-                    lows_out.append(np.broadcast_to(point, (count,)))
-                    highs_out.append(np.broadcast_to(point, (count,)))
+                    lows_out[index] = highs_out[index] = np.where(
+                        branch_value <= 0, apex_value, c * c / length
+                    )
                     continue
                 assert isinstance(policy, ExactPolicy)
                 flags = ray_candidate_forms(policy.flags_x, policy.flags_y, endpoint, apex, through)
@@ -660,14 +683,12 @@ def _candidate_enclosures(
                 uncertain = sign == _UNCERTIFIED
                 low = np.where(uncertain, np.minimum(a_low, p_low), low)
                 high = np.where(uncertain, np.maximum(a_high, p_high), high)
-                keys_out[-1] = np.where(apex_side, endpoint * size + apex, keys_out[-1])
+                keys_out[index] = np.where(apex_side, endpoint * size + apex, keys_out[index])
             else:
                 cross, length2 = line_candidate_forms(xs, ys, endpoint, line, (line + 1) % size)
                 c, length = value(cross), value(length2)
                 if not exact_policy:
-                    point = c * c / length
-                    lows_out.append(np.broadcast_to(point, (count,)))
-                    highs_out.append(np.broadcast_to(point, (count,)))
+                    lows_out[index] = highs_out[index] = c * c / length
                     continue
                 assert isinstance(policy, ExactPolicy)
                 if policy.small_integers:
@@ -689,9 +710,9 @@ def _candidate_enclosures(
                         exact_line &= _point_if_exact(policy, (cross, length2), flags_line)
                     low = np.where(exact_line, c * c / length, low)
                     high = np.where(exact_line, c * c / length, high)
-            lows_out.append(np.broadcast_to(low, (count,)))
-            highs_out.append(np.broadcast_to(high, (count,)))
-    return np.vstack(lows_out), np.vstack(highs_out), np.vstack(keys_out)
+            lows_out[index] = low
+            highs_out[index] = high
+    return lows_out, highs_out, keys_out
 
 
 def _lo_squared(

@@ -15,19 +15,33 @@ Complexity: O(n**2) vectorised float work plus O(1) per grasp found.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from exactcap.decisions import RingView, orientation_terms, turn_decisions
-from exactcap.engine import FloatPolicy, PairBlock, enumerate_pairs, grasp_types, interval_block
+from exactcap.engine import (
+    FloatPolicy,
+    PairBlock,
+    enumerate_pairs,
+    grasp_types,
+    interval_block,
+    plan_for_types,
+)
 from exactcap.equilibrium import GraspKind
 from exactcap.float_kernel import cross_form, difference, dot_form, edge_direction, value
 from exactcap.grasps import EdgeFeature, Feature, GraspType, StretchingChoice, VertexFeature
 from exactcap.intervals import DStarWitness, candidate_plan
 
-__all__ = ["FloatAnalysis", "FloatGrasp", "FloatInterval", "float_analyse", "float_ring"]
+__all__ = [
+    "FloatAnalysis",
+    "FloatGrasp",
+    "FloatInterval",
+    "float_analyse",
+    "float_ring",
+    "iter_float_rows",
+]
 
 FloatPoint = tuple[float, float]
 _KINDS = (GraspKind.SQUEEZING, GraspKind.STRETCHING)
@@ -144,27 +158,68 @@ class FloatAnalysis:
         return tuple(g for g in self.grasps if g.interval is not None)
 
 
+def iter_float_rows(
+    vertices: Sequence[Sequence[float]],
+    *,
+    eps: float = 0.0,
+    include_stretching: StretchingChoice = "immobilizing",
+    types: Iterable[int] | None = None,
+    chunk_rows: int = 64,
+) -> Iterator[_Rows]:
+    """Stream the twin's accepted pairs in blocks of ``chunk_rows`` ring rows (unordered).
+
+    ``types`` restricts the search as in :func:`exactcap.analysis.iter_tables`.
+    """
+    yield from _rows_of(float_ring(vertices, eps), include_stretching, types, chunk_rows)
+
+
+def _rows_of(
+    ring: RingView,
+    include_stretching: StretchingChoice,
+    types: Iterable[int] | None,
+    chunk_rows: int,
+) -> Iterator[_Rows]:
+    allowed = frozenset(int(t) for t in GraspType) if types is None else frozenset(types)
+    shapes, concave_only = plan_for_types(allowed)
+    policy = FloatPolicy(ring.eps)
+    policy.ring = ring
+    with np.errstate(all="ignore"):
+        for block in enumerate_pairs(
+            policy, shapes=shapes, concave_only=concave_only, chunk_rows=chunk_rows
+        ):
+            rows = _block_rows(policy, block, include_stretching)
+            keep = np.isin(rows.type, sorted(allowed))
+            yield rows if keep.all() else _take(rows, np.flatnonzero(keep))
+
+
 def float_analyse(
     vertices: Sequence[Sequence[float]],
     *,
     eps: float = 0.0,
     include_stretching: StretchingChoice = "immobilizing",
+    types: Iterable[int] | None = None,
 ) -> FloatAnalysis:
     """Run the twin on float vertices (user order). The polygon is assumed simple."""
-    policy = FloatPolicy(eps)
-    policy.ring = ring = float_ring(vertices, eps)
-    parts: list[_Rows] = []
-    with np.errstate(all="ignore"):
-        for block in enumerate_pairs(policy):
-            parts.append(_block_rows(policy, block, include_stretching))
+    ring = float_ring(vertices, eps)
+    parts = list(_rows_of(ring, include_stretching, types, 64))
+    if not parts:
+        empty = np.zeros(0, dtype=np.int64)
+        parts = [_Rows([], empty, empty, empty, empty, empty, np.zeros(0), np.zeros(0))]
     rows = _Rows(
         [s for part in parts for s in part.shape],
-        *(
-            np.concatenate([getattr(part, name) for part in parts])
-            for name in ("first", "second", "kind", "type", "witness", "lo2", "hi2")
-        ),
+        *(np.concatenate([getattr(part, name) for part in parts]) for name in _COLUMNS),
     )
     return FloatAnalysis(ring, _ordered(ring, rows), include_stretching)
+
+
+def _take(rows: _Rows, order: np.ndarray) -> _Rows:
+    return _Rows(
+        [rows.shape[i] for i in order],
+        *(getattr(rows, name)[order] for name in _COLUMNS),
+    )
+
+
+_COLUMNS = ("first", "second", "kind", "type", "witness", "lo2", "hi2")
 
 
 def _block_rows(policy: FloatPolicy, block: PairBlock, include_stretching: str) -> _Rows:

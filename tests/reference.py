@@ -13,6 +13,7 @@ Results are a list of plain tuples, see :func:`reference_grasps`.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -36,7 +37,7 @@ def _cross(p: Point, q: Point) -> Fraction:
 class ReferencePolygon:
     """The user's polygon with inward normals computed in the user's orientation."""
 
-    def __init__(self, vertices: list[tuple[object, object]]) -> None:
+    def __init__(self, vertices: Sequence[tuple[object, object]]) -> None:
         self.v: list[Point] = [(Fraction(str(x)), Fraction(str(y))) for x, y in vertices]
         n = self.n = len(self.v)
         area2 = sum(_cross(self.v[i], self.v[(i + 1) % n]) for i in range(n))
@@ -71,7 +72,7 @@ def _line_distance2(p: Point, a: Point, b: Point) -> Fraction:
 
 
 def reference_grasps(
-    vertices: list[tuple[object, object]], stretching: bool = True
+    vertices: Sequence[tuple[object, object]], stretching: bool = True
 ) -> list[Record]:
     """Every strict equilibrium grasp as ``(type, kind, features, where, d2, interval)``.
 
