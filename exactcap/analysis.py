@@ -23,6 +23,7 @@ from functools import cmp_to_key
 import numpy as np
 
 from exactcap.engine import (
+    EdgeDirections,
     ExactPolicy,
     FilterStats,
     PairBlock,
@@ -173,11 +174,13 @@ def iter_tables(
     policy = ExactPolicy(ring)
     shapes, concave_only = plan_for_types(allowed)
     classes = antiparallel_classes(ring) if "edge-edge" in shapes else None
+    directions = EdgeDirections(ring) if "vertex-edge" in shapes else None
     for block in enumerate_pairs(
         policy,
         shapes=shapes,
         concave_only=concave_only,
         parallel_classes=classes,
+        edge_directions=directions,
         chunk_rows=chunk_rows,
     ):
         table = _block_table(policy, block, include_stretching, allowed)

@@ -31,6 +31,7 @@ import math
 from collections import defaultdict
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from functools import cmp_to_key
 from typing import Any
 
 import numpy as np
@@ -73,6 +74,7 @@ from exactcap.intervals import candidate_plan, interval_candidates
 from exactcap.polygon import Ring
 
 __all__ = [
+    "EdgeDirections",
     "ExactPolicy",
     "FilterStats",
     "FloatPolicy",
@@ -372,14 +374,16 @@ def enumerate_pairs(
     shapes: tuple[str, ...] = ("vertex-vertex", "vertex-edge", "edge-edge"),
     concave_only: bool = False,
     parallel_classes: dict[int, np.ndarray] | None = None,
+    edge_directions: EdgeDirections | None = None,
     chunk_rows: int | None = None,
 ) -> Iterator[PairBlock]:
     """Visit every candidate of the given shapes, row by row, and yield the accepted ones.
 
     ``concave_only`` restricts vertex rows (and vertex columns) to concave vertices: the
     candidates of types 1 and 2. ``parallel_classes`` maps an edge to the edges that can be
-    antiparallel to it (exact direction hashing); without it every pair is tested, as the
-    twin does. Blocks are yielded every ``chunk_rows`` rows (all at once when ``None``).
+    antiparallel to it (exact direction hashing), ``edge_directions`` prunes vertex-edge
+    candidates by an exact cone range query; without them every pair is tested, as the twin
+    does. Blocks are yielded every ``chunk_rows`` rows (all at once when ``None``).
     """
     ring = policy.ring
     size = ring.size
@@ -397,7 +401,10 @@ def enumerate_pairs(
                 columns = concave[concave > row]
                 build, requirements = vertex_vertex_decisions, VERTEX_VERTEX_REQUIREMENTS
             elif shape == "vertex-edge":
-                columns = everyone[(everyone != row) & ((everyone + 1) % size != row)]
+                if edge_directions is not None:
+                    columns = edge_directions.candidates(row)
+                else:
+                    columns = everyone[(everyone != row) & ((everyone + 1) % size != row)]
                 build, requirements = vertex_edge_decisions, VERTEX_EDGE_REQUIREMENTS
             else:
                 if parallel_classes is not None:
@@ -427,6 +434,82 @@ def enumerate_pairs(
             _concat(cols_out, np.int64),
             _concat(kinds_out, np.int8),
         )
+
+
+class EdgeDirections:
+    """Ring edges sorted by exact direction angle, for cone range queries.
+
+    A finger at vertex ``m`` and one on edge ``j`` need ``-nu_j`` strictly inside
+    ``cone(m)``; ``-nu_j`` is ``d_j`` turned by -90 degrees, so ``d_j`` must lie strictly inside
+    ``cone(m)`` turned by +90 degrees: an open angular interval narrower than a half-turn.
+    Edges outside it provably fail the cone test, so :meth:`candidates` can leave them out
+    without changing any result. Sorting is O(n log n) exact integer comparisons; each
+    query O(log n) comparisons plus the size of its answer.
+    """
+
+    def __init__(self, ring: Ring) -> None:
+        size = len(ring)
+        self.ring = ring
+        self.dx = [ring.xs[(k + 1) % size] - ring.xs[k] for k in range(size)]
+        self.dy = [ring.ys[(k + 1) % size] - ring.ys[k] for k in range(size)]
+        directions = [(self.dx[k], self.dy[k]) for k in range(size)]
+
+        def by_angle(a: int, b: int) -> int:
+            return _angular_compare(directions[a], directions[b])
+
+        self.order: list[int] = sorted(range(size), key=cmp_to_key(by_angle))
+        self.sorted_dirs = [self._dir(k) for k in self.order]
+        self.order_array = np.array(self.order, dtype=np.int64)
+
+    def _dir(self, k: int) -> tuple[int, int]:
+        return (self.dx[k], self.dy[k])
+
+    def _first_after(self, direction: tuple[int, int]) -> int:
+        """Index of the first sorted direction strictly after ``direction`` in angle."""
+        lo, hi = 0, len(self.sorted_dirs)
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if _angular_compare(self.sorted_dirs[mid], direction) <= 0:
+                lo = mid + 1
+            else:
+                hi = mid
+        return lo
+
+    def _first_not_before(self, direction: tuple[int, int]) -> int:
+        """Index of the first sorted direction not before ``direction`` in angle."""
+        lo, hi = 0, len(self.sorted_dirs)
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if _angular_compare(self.sorted_dirs[mid], direction) < 0:
+                lo = mid + 1
+            else:
+                hi = mid
+        return lo
+
+    def candidates(self, m: int) -> np.ndarray:
+        """Edges (ring indices, ascending) whose direction may put ``-nu_j`` in ``cone(m)``,
+        without the two edges at ``m``."""
+        (ax, ay), (bx, by) = self.ring.cone_a[m], self.ring.cone_b[m]
+        start_dir, stop_dir = (-ay, ax), (-by, bx)  # the cone turned by +90 degrees
+        start = self._first_after(start_dir)
+        stop = self._first_not_before(stop_dir)
+        if _angular_compare(start_dir, stop_dir) < 0:
+            picked = self.order_array[start:stop]
+        else:  # the interval wraps past angle 0
+            picked = np.concatenate([self.order_array[start:], self.order_array[:stop]])
+        size = len(self.dx)
+        picked = picked[(picked != m) & (picked != (m - 1) % size)]
+        return np.sort(picked)
+
+
+def _angular_compare(u: tuple[int, int], v: tuple[int, int]) -> int:
+    """-1, 0, 1 as direction ``u`` comes before, with, after ``v`` in angle from +x, CCW."""
+    half_u = 0 if (u[1] > 0 or (u[1] == 0 and u[0] > 0)) else 1
+    half_v = 0 if (v[1] > 0 or (v[1] == 0 and v[0] > 0)) else 1
+    if half_u != half_v:
+        return -1 if half_u < half_v else 1
+    cross = u[0] * v[1] - u[1] * v[0]
+    return -1 if cross > 0 else (1 if cross < 0 else 0)
 
 
 def plan_for_types(types: frozenset[int]) -> tuple[tuple[str, ...], bool]:

@@ -78,3 +78,26 @@ def test_candidate_entry_matches_the_plan() -> None:
             plan = candidate_plan(10, shape, m, other)
             assert len(plan) == count
             assert [candidate_entry(10, shape, m, other, i) for i in range(count)] == plan
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=list(HealthCheck))
+@given(polygons)
+def test_cone_range_query_keeps_every_candidate_that_can_pass(vertices) -> None:
+    # Edges the angular query leaves out must fail the exact cone test; edges it keeps are
+    # a superset of those that pass.
+    from exactcap.engine import EdgeDirections
+    from exactcap.predicates import strictly_inside_cone
+
+    ring = Polygon(vertices).ring
+    directions = EdgeDirections(ring)
+    size = len(ring)
+    for m in range(size):
+        kept = set(directions.candidates(m).tolist())
+        (ax, ay), (bx, by) = ring.cone_a[m], ring.cone_b[m]
+        for j in range(size):
+            if j in (m, (m - 1) % size):
+                assert j not in kept
+                continue
+            dx, dy = ring.xs[(j + 1) % size] - ring.xs[j], ring.ys[(j + 1) % size] - ring.ys[j]
+            passes = strictly_inside_cone(dy, -dx, ax, ay, bx, by)
+            assert passes == (j in kept)
