@@ -256,11 +256,13 @@ def _on_cone_ray(
     divisor = math.gcd(*nu) or 1
     step = (nu[0] // divisor, nu[1] // divisor)
     k = draw(st.integers(1, 40))
-    x, y = apex_x + k * step[0], depth + k * step[1]
-    if not (depth < y < h - 1 and 1 < x < w - 1):
-        k = 1
-        x, y = apex_x + step[0], depth + step[1]
-    return Fraction(x), Fraction(y)
+    while k > 0:
+        x, y = apex_x + k * step[0], depth + k * step[1]
+        if depth < y < h - 1 and 1 < x < w - 1:
+            return Fraction(x), Fraction(y)
+        k -= 1
+    # No grid point of the ray fits below the top edge: fall back to the mirrored apex.
+    return Fraction(apex_x), Fraction(h - max(1, depth))
 
 
 def cone_ray_polygons(
