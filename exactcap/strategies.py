@@ -217,6 +217,8 @@ def notched_rectangles(
         top: list[tuple[Fraction, Fraction]]
         if mode == "cone-ray":
             apex = _on_cone_ray(draw, (b0, b1, bax, bdepth), w, h)
+            if apex is None:
+                return []  # filtered out below: this draw has no cone-ray apex
             spread = draw(st.integers(1, max(1, q // 2)))
             top = [
                 (Fraction(apex[0] + spread), Fraction(h)),
@@ -244,7 +246,7 @@ def _on_cone_ray(
     notch: tuple[int, int, int, int],
     w: int,
     h: int,
-) -> tuple[Fraction, Fraction]:
+) -> tuple[Fraction, Fraction] | None:
     """An integer point (in grid units) ``m + k nu``: on a bounding ray of the apex's cone.
 
     ``nu`` is an inward normal of one of the Lambda apex's edges, reduced to its primitive
@@ -261,8 +263,7 @@ def _on_cone_ray(
         if depth < y < h - 1 and 1 < x < w - 1:
             return Fraction(x), Fraction(y)
         k -= 1
-    # No grid point of the ray fits below the top edge: fall back to the mirrored apex.
-    return Fraction(apex_x), Fraction(h - max(1, depth))
+    return None  # no grid point of the ray fits below the top edge
 
 
 def cone_ray_polygons(
