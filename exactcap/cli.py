@@ -117,7 +117,81 @@ def _parser() -> argparse.ArgumentParser:
         "--kinds", default="squeezing", help="kinds to compare: squeezing, stretching or both"
     )
     fuzz_parser.add_argument("--seed", type=int, default=0)
+    certify_parser = commands.add_parser(
+        "certify",
+        help="certify a list of claimed grasps exactly, writing a re-checkable certificate",
+        description=(
+            "Check each claimed grasp in GRASPS.json (exactcap/schemas/grasps.schema.json) "
+            "exactly: an equilibrium of the claimed type that immobilizes, with the intended "
+            "opening range inside the capturing interval. Writes a certificate with every "
+            "witness; exit status 0 when every claim holds, 1 when any fails."
+        ),
+    )
+    certify_parser.add_argument("polygon", help="polygon file")
+    certify_parser.add_argument("grasps", help="claimed grasps file")
+    certify_parser.add_argument("-o", "--output", required=True, help="certificate file to write")
+    certify_parser.add_argument(
+        "--tolerance",
+        help="absolute tolerance for matching finger coordinates (exact number; default "
+        "1e-9 times the bounding-box diagonal)",
+    )
+    verify_parser = commands.add_parser(
+        "verify",
+        help="re-check a certificate from scratch (standard-library-only verifier)",
+        description="Re-check every witness of a certificate with exactcap/verify.py, which "
+        "imports nothing else of exactcap. Exit status 0 when it verifies, 1 when not.",
+    )
+    verify_parser.add_argument("certificate", help="certificate file")
     return parser
+
+
+def _run_certify(arguments: argparse.Namespace) -> int:
+    import hashlib
+    from pathlib import Path
+
+    from exactcap.certificates import certify, parse_claims
+    from exactcap.io import parse_json
+    from exactcap.rationals import to_rational
+
+    polygon = load_polygon(arguments.polygon)
+    path = Path(arguments.grasps)
+    try:
+        grasps_bytes = path.read_bytes()
+        polygon_bytes = Path(arguments.polygon).read_bytes()
+    except OSError as error:
+        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
+    try:
+        claims, tolerance = parse_claims(parse_json(grasps_bytes.decode("utf-8")))
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not UTF-8 text") from None
+    except InputError as error:
+        raise InputError(f"{path}: {error}") from None
+    if arguments.tolerance is not None:
+        tolerance = to_rational(arguments.tolerance)
+    certificate = certify(
+        polygon,
+        claims,
+        polygon_sha256=hashlib.sha256(polygon_bytes).hexdigest(),
+        grasps_sha256=hashlib.sha256(grasps_bytes).hexdigest(),
+        tolerance=tolerance,
+    )
+    try:
+        Path(arguments.output).write_text(dumps(certificate))
+    except OSError as error:
+        raise InputError(f"{arguments.output}: cannot write: {error.strerror or error}") from None
+    for entry in certificate["claims"]:
+        label = f"claim {entry['index']}" + (f" ({entry['id']})" if entry["id"] else "")
+        reasons = "; ".join(entry["reasons"])
+        print(f"{label}: {entry['verdict']}" + (f": {reasons}" if reasons else ""))
+    summary = certificate["summary"]
+    print(f"{summary['hold']} of {summary['claims']} claims hold; certificate: {arguments.output}")
+    return EXIT_OK if summary["fail"] == 0 else 1
+
+
+def _run_verify(arguments: argparse.Namespace) -> int:
+    from exactcap.verify import main as verify_main
+
+    return verify_main([arguments.certificate])
 
 
 def _run_fuzz(arguments: argparse.Namespace) -> int:
@@ -213,6 +287,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "analyze": _run_analyse,
         "check": _run_check,
         "fuzz": _run_fuzz,
+        "certify": _run_certify,
+        "verify": _run_verify,
     }
     try:
         return runners[arguments.command](arguments)

@@ -31,18 +31,20 @@ from exactcap.radicals import nearest_float_sqrt
 from exactcap.rationals import format_rational
 
 __all__ = [
+    "JsonNumber",
     "analysis_document",
     "dumps",
     "float_analysis_document",
     "grasp_document",
+    "json_integer",
     "load_polygon",
     "parse_json",
     "polygon_from_document",
 ]
 
 
-class _JsonNumber(str):
-    """The literal text of a JSON number, kept for exact parsing."""
+class JsonNumber(str):
+    """The literal text of a JSON number, kept for exact parsing (see :func:`parse_json`)."""
 
     __slots__ = ()
 
@@ -61,12 +63,16 @@ def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 
 
 def parse_json(text: str) -> Any:
-    """Parse JSON text, keeping numbers as their literal text; refuse NaN and duplicates."""
+    """Parse JSON text, keeping numbers as their literal text; refuse NaN and duplicates.
+
+    Every JSON number comes back as a :class:`JsonNumber` (a ``str`` of its literal), so
+    ``0.1`` can be read as exactly 1/10; use :func:`json_integer` for integer fields.
+    """
     try:
         return json.loads(
             text,
-            parse_float=_JsonNumber,
-            parse_int=_JsonNumber,
+            parse_float=JsonNumber,
+            parse_int=JsonNumber,
             parse_constant=_refuse_constant,
             object_pairs_hook=_unique_keys,
         )
@@ -76,6 +82,15 @@ def parse_json(text: str) -> Any:
         ) from None
     except RecursionError:
         raise InputError("invalid JSON: nested too deeply") from None
+
+
+def json_integer(value: Any, where: str) -> int:
+    """An integer field of a parsed document: a JSON integer literal, nothing else."""
+    if isinstance(value, JsonNumber) and value.lstrip("-").isdigit() and len(value) <= 20:
+        return int(value)
+    if isinstance(value, int) and not isinstance(value, bool):
+        return value  # a document built in Python
+    raise InputError(f"{where}: expected an integer, got {value!r}")
 
 
 def polygon_from_document(
@@ -98,7 +113,7 @@ def polygon_from_document(
     if not isinstance(vertices, list):
         raise InputError("'vertices' must be a list of [x, y] pairs")
     name = document.get("name")
-    if name is not None and (not isinstance(name, str) or isinstance(name, _JsonNumber)):
+    if name is not None and (not isinstance(name, str) or isinstance(name, JsonNumber)):
         raise InputError("'name' must be a string")
     if name is None:
         name = default_name

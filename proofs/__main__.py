@@ -2,8 +2,16 @@
 
 from __future__ import annotations
 
-from proofs import cone, convex_escape, dstar_bound, lemma1, type2_reduction
+from proofs import (
+    cone,
+    convex_convex,
+    convex_escape,
+    dstar_bound,
+    endpoints,
+    lemma1,
+    type2_reduction,
+)
 
-for module in (cone, lemma1, type2_reduction, dstar_bound, convex_escape):
+for module in (cone, lemma1, type2_reduction, dstar_bound, endpoints, convex_escape, convex_convex):
     for step in module.verify():
         print(f"{module.__name__}: {step}: checked")

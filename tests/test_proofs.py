@@ -5,11 +5,21 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from proofs import cone, convex_escape, dstar_bound, lemma1, type2_reduction
+from proofs import (
+    cone,
+    convex_convex,
+    convex_escape,
+    dstar_bound,
+    endpoints,
+    lemma1,
+    type2_reduction,
+)
 from proofs.support import ProofFailure, cross, dot, sub
 
 
-@pytest.mark.parametrize("module", [cone, lemma1, type2_reduction, dstar_bound, convex_escape])
+@pytest.mark.parametrize(
+    "module", [cone, lemma1, type2_reduction, dstar_bound, endpoints, convex_escape, convex_convex]
+)
 def test_proof_holds(module) -> None:
     assert module.verify()
 
@@ -58,4 +68,29 @@ def test_proofs_run_as_a_module() -> None:
     result = subprocess.run(
         [sys.executable, "-m", "proofs"], capture_output=True, text=True, check=True
     )
-    assert result.stdout.count("checked") == 10
+    assert result.stdout.count("checked") == 13
+
+
+def test_endpoints_fails_with_a_wrong_closed_form() -> None:
+    with pytest.raises(ProofFailure, match="closed form"):
+        endpoints.verify(
+            closed=lambda a, p, q, h, b: (a**2 * q**2 - a * p * q * (h + b)) / (p**2 + q**2)
+        )
+
+
+def test_convex_convex_fails_for_adjacent_corners_and_for_a_concave_corner() -> None:
+    with pytest.raises(ProofFailure, match="not strictly inside"):
+        convex_convex.verify(corners=(0, 1))  # along an edge of the square: on a cone ray
+    dart = [(0, 0), (4, 2), (0, 4), (1, 2)]
+    with pytest.raises(ProofFailure, match="not convex"):
+        convex_convex.verify(corners=(1, 3), vertices=dart)
+
+
+def test_convex_convex_agrees_with_the_analysis() -> None:
+    from exactcap import Polygon, analyse
+
+    grasps = {
+        (int(g.type), tuple(f.index for f in g.features))
+        for g in analyse(Polygon(convex_convex.SQUARE)).grasps
+    }
+    assert (6, (0, 2)) in grasps
