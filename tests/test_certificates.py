@@ -189,7 +189,8 @@ def test_every_mutation_is_rejected() -> None:
 def test_verify_names_the_changed_witness() -> None:
     certificate = json.loads(json.dumps(certificate_of("notched-rectangle")))
     certificate["claims"][0]["witnesses"]["interval"]["hi2"] = "27"
-    with pytest.raises(VerificationError, match=r"claim 0 interval.hi2: recorded .27., recomputed .26."):
+    named = r"claim 0 interval.hi2: recorded .27., recomputed .26."
+    with pytest.raises(VerificationError, match=named):
         verify(certificate, check_hash=False)
     certificate = json.loads(json.dumps(certificate_of("notched-rectangle")))
     certificate["claims"][3]["verdict"] = "holds"
