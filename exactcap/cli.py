@@ -142,7 +142,54 @@ def _parser() -> argparse.ArgumentParser:
         "imports nothing else of exactcap. Exit status 0 when it verifies, 1 when not.",
     )
     verify_parser.add_argument("certificate", help="certificate file")
+    batch_parser = commands.add_parser(
+        "batch",
+        help="analyse a folder or a JSON Lines file of polygons, resumably, on every core",
+        description=(
+            "Analyse every polygon of INPUT (a folder of .json files, or a JSON Lines file) "
+            "into OUTPUT, a JSON Lines file of one record per input in input order. Rerunning "
+            "resumes where an interrupted run stopped. Exit status 0 when every polygon was "
+            "analysed, 1 when some are error records."
+        ),
+    )
+    batch_parser.add_argument("input", help="folder of polygon files, or a .jsonl file")
+    batch_parser.add_argument("-o", "--output", required=True, help="JSON Lines output")
+    batch_parser.add_argument("--engine", choices=["process", "dask"], default="process")
+    batch_parser.add_argument("--workers", type=int, help="processes (default: every core)")
+    batch_parser.add_argument(
+        "--scheduler", help="Dask scheduler address (default: a LocalCluster)"
+    )
+    batch_parser.add_argument("--merge-collinear", action="store_true")
+    batch_parser.add_argument(
+        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+    )
+    batch_parser.add_argument("--max-vertices", type=int, default=100_000)
+    batch_parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None)
     return parser
+
+
+def _run_batch(arguments: argparse.Namespace) -> int:
+    from exactcap.batch import BatchOptions, run_batch
+    from exactcap.limits import Limits
+
+    if arguments.workers is not None and arguments.workers < 1:
+        raise InputError(f"--workers must be at least 1, got {arguments.workers}")
+    options = BatchOptions(
+        merge_collinear=arguments.merge_collinear,
+        stretching=arguments.stretching,
+        limits=Limits(max_vertices=arguments.max_vertices),
+    )
+    summary = run_batch(
+        arguments.input,
+        arguments.output,
+        options,
+        engine=arguments.engine,
+        workers=arguments.workers,
+        scheduler=arguments.scheduler,
+        progress=arguments.progress,
+    )
+    print(f"exactcap batch: {summary}", file=sys.stderr)
+    return EXIT_OK if summary.errors == 0 else 1
 
 
 def _run_certify(arguments: argparse.Namespace) -> int:
@@ -289,6 +336,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "fuzz": _run_fuzz,
         "certify": _run_certify,
         "verify": _run_verify,
+        "batch": _run_batch,
     }
     try:
         return runners[arguments.command](arguments)

@@ -23,12 +23,13 @@ from typing import Any
 
 from exactcap import __version__
 from exactcap.analysis import Analysis
-from exactcap.errors import InputError
+from exactcap.errors import InputError, NumberError, PolygonError
 from exactcap.grasps import EdgeFeature, Feature, Grasp
 from exactcap.intervals import CapturingInterval
+from exactcap.limits import DEFAULT_LIMITS, Limits
 from exactcap.polygon import Point, Polygon
 from exactcap.radicals import nearest_float_sqrt
-from exactcap.rationals import format_rational
+from exactcap.rationals import format_rational, to_rational
 
 __all__ = [
     "JsonNumber",
@@ -62,12 +63,14 @@ def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return document
 
 
-def parse_json(text: str) -> Any:
+def parse_json(text: str, limits: Limits = DEFAULT_LIMITS) -> Any:
     """Parse JSON text, keeping numbers as their literal text; refuse NaN and duplicates.
 
     Every JSON number comes back as a :class:`JsonNumber` (a ``str`` of its literal), so
     ``0.1`` can be read as exactly 1/10; use :func:`json_integer` for integer fields.
+    Nesting beyond ``limits.max_nesting`` is refused before parsing.
     """
+    limits.check_nesting(text)
     try:
         return json.loads(
             text,
@@ -94,11 +97,17 @@ def json_integer(value: Any, where: str) -> int:
 
 
 def polygon_from_document(
-    document: Any, *, merge_collinear: bool = False, default_name: str | None = None
+    document: Any,
+    *,
+    merge_collinear: bool = False,
+    default_name: str | None = None,
+    limits: Limits = DEFAULT_LIMITS,
 ) -> Polygon:
     """Build a :class:`Polygon` from a parsed polygon document (see the module docstring).
 
-    ``default_name`` names a polygon whose document has no ``"name"``.
+    ``default_name`` names a polygon whose document has no ``"name"``. The vertex count,
+    each coordinate's size and the common denominator are checked against ``limits``
+    before any geometry is done.
     """
     if not isinstance(document, dict):
         raise InputError("a polygon file must hold a JSON object with a 'vertices' list")
@@ -117,12 +126,42 @@ def polygon_from_document(
         raise InputError("'name' must be a string")
     if name is None:
         name = default_name
-    return Polygon(vertices, name=name, merge_collinear=merge_collinear)
+    limits.check_vertices(len(vertices))
+    return Polygon(_checked_vertices(vertices, limits), name=name, merge_collinear=merge_collinear)
 
 
-def load_polygon(path: str | Path, *, merge_collinear: bool = False) -> Polygon:
+def _checked_vertices(vertices: list[Any], limits: Limits) -> list[tuple[Fraction, Fraction]]:
+    """Exact vertices, each coordinate and the growing common denominator within limits."""
+    checked = []
+    scale = 1
+    for index, vertex in enumerate(vertices):
+        if not isinstance(vertex, list) or len(vertex) != 2:
+            raise PolygonError(f"vertex {index} must be a pair [x, y], got {vertex!r}"[:200])
+        pair = []
+        for axis, raw in zip("xy", vertex, strict=True):
+            try:
+                value = to_rational(raw)
+            except NumberError as error:
+                raise NumberError(f"vertex {index}: {axis}: {error}") from None
+            limits.check_coordinate(value, f"vertex {index}: {axis}")
+            scale = math.lcm(scale, value.denominator)
+            limits.check_denominator(scale)
+            pair.append(value)
+        checked.append((pair[0], pair[1]))
+    return checked
+
+
+def load_polygon(
+    path: str | Path, *, merge_collinear: bool = False, limits: Limits = DEFAULT_LIMITS
+) -> Polygon:
     """Read and validate a polygon file. Errors are :class:`InputError` prefixed by the path."""
     path = Path(path)
+    try:
+        limits.check_size(path.stat().st_size)
+    except OSError as error:
+        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
+    except InputError as error:
+        raise InputError(f"{path}: {error}") from None
     try:
         data = path.read_bytes()
     except OSError as error:
@@ -132,9 +171,9 @@ def load_polygon(path: str | Path, *, merge_collinear: bool = False) -> Polygon:
     except UnicodeDecodeError as error:
         raise InputError(f"{path}: not UTF-8 text (byte {error.start})") from None
     try:
-        document = parse_json(text)
+        document = parse_json(text, limits)
         return polygon_from_document(
-            document, merge_collinear=merge_collinear, default_name=path.stem
+            document, merge_collinear=merge_collinear, default_name=path.stem, limits=limits
         )
     except InputError as error:
         raise type(error)(f"{path}: {error}") from None
