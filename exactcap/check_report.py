@@ -8,16 +8,12 @@ from typing import Any
 
 from exactcap import __version__
 from exactcap.checker import CheckReport, DecisionRecord, GraspCheck
-from exactcap.grasps import EdgeFeature, Feature
+from exactcap.grasps import EdgeFeature, Feature, features_label
 from exactcap.rationals import format_rational
 
 __all__ = ["check_document", "render_check"]
 
 _TESTS = {1: "> 0", -1: "< 0", 0: "== 0"}
-
-
-def _features(features: tuple[Feature, Feature]) -> str:
-    return ", ".join(f"{'e' if isinstance(f, EdgeFeature) else 'v'}{f.index}" for f in features)
 
 
 def _feature_list(features: tuple[Feature, Feature]) -> list[dict[str, int]]:
@@ -101,7 +97,8 @@ def render_check(report: CheckReport) -> str:
     )
     for inversion in report.inversions:
         lines.append(
-            f"  float ranks {_features(inversion.narrower)} above {_features(inversion.wider)}: "
+            f"  float ranks {features_label(inversion.narrower)} above "
+            f"{features_label(inversion.wider)}: "
             f"exact widths {inversion.exact_widths[1]!r} < {inversion.exact_widths[0]!r}"
         )
     census = report.census
@@ -132,7 +129,7 @@ def _grasp_line(grasp: GraspCheck) -> str:
         else f"exact type {grasp.exact_type and int(grasp.exact_type)}, float type "
         f"{grasp.float_type and int(grasp.float_type)}"
     )
-    where = _features(grasp.features)
+    where = features_label(grasp.features)
     return f"  {grasp.verdict:9} {grasp.kind.value} {types} {where} ({grasp.found_by})"
 
 

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import math
 from collections import defaultdict
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from enum import IntEnum
 from fractions import Fraction
@@ -56,6 +56,7 @@ __all__ = [
     "GraspType",
     "StretchingChoice",
     "VertexFeature",
+    "features_label",
     "find_grasps",
     "parallel_family",
     "vertex_edge_grasp",
@@ -95,6 +96,11 @@ class EdgeFeature:
 
 
 Feature = VertexFeature | EdgeFeature
+
+
+def features_label(features: Iterable[Feature]) -> str:
+    """Short text for features, as every report writes them: ``"v2, e7"``."""
+    return ", ".join(f"{'e' if isinstance(f, EdgeFeature) else 'v'}{f.index}" for f in features)
 
 
 @dataclass(frozen=True, slots=True)

@@ -10,16 +10,12 @@ from collections.abc import Sequence
 from typing import Any
 
 from exactcap.analysis import Analysis
-from exactcap.grasps import EdgeFeature, Feature, Grasp
+from exactcap.grasps import Grasp, features_label
 from exactcap.polygon import Point
 from exactcap.radicals import nearest_float_sqrt
 from exactcap.rationals import format_point, format_rational
 
 __all__ = ["render_float_report", "render_report"]
-
-
-def _feature(feature: Feature) -> str:
-    return f"{'e' if isinstance(feature, EdgeFeature) else 'v'}{feature.index}"
 
 
 def _float(value: float) -> str:
@@ -69,7 +65,7 @@ def render_report(analysis: Analysis) -> str:
                 [
                     str(rank),
                     str(int(grasp.type)),
-                    ", ".join(_feature(f) for f in grasp.features),
+                    features_label(grasp.features),
                     _where(grasp),
                     _float(interval.lo),
                     _float(interval.hi),
@@ -90,7 +86,7 @@ def render_report(analysis: Analysis) -> str:
                 str(int(grasp.type)),
                 grasp.kind.value,
                 "yes" if grasp.immobilizing else "no",
-                ", ".join(_feature(f) for f in grasp.features),
+                features_label(grasp.features),
                 _where(grasp),
                 _float(nearest_float_sqrt(grasp.distance_squared)),
                 format_rational(grasp.distance_squared),
@@ -127,7 +123,7 @@ def render_float_report(analysis: Any, polygon: Any) -> str:
             [
                 str(rank),
                 str(int(grasp.type)),
-                ", ".join(_feature(f) for f in grasp.features),
+                features_label(grasp.features),
                 ", ".join(point(p) for p in grasp.fingers),
                 _float(interval.lo),
                 _float(interval.hi),
@@ -140,7 +136,7 @@ def render_float_report(analysis: Any, polygon: Any) -> str:
     else:
         lines.append("No immobilizing squeezing grasp (type 1 or 2).")
     others = [
-        [str(int(g.type)), g.kind.value, ", ".join(_feature(f) for f in g.features)]
+        [str(int(g.type)), g.kind.value, features_label(g.features)]
         for g in analysis.grasps
         if g.interval is None
     ]
