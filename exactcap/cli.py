@@ -4,6 +4,7 @@
 with the capturing intervals of the immobilizing squeezing ones. ``exactcap check
 POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.checker`);
 ``exactcap fuzz MODULE:FUNCTION`` fuzzes a user's float function (:mod:`exactcap.fuzz`).
+``exactcap plot POLYGON.json -o FIG.png`` draws the best grasps (:mod:`exactcap.plotting`).
 Exit status: 0 on success (for ``check``: every float decision certified; for ``fuzz``:
 no disagreement found), 1 when ``check`` finds a fragile or wrong float decision or
 ``fuzz`` a disagreement, 2 on bad input or usage (one line on stderr, no traceback), 3 on
@@ -142,6 +143,43 @@ def _parser() -> argparse.ArgumentParser:
         "imports nothing else of exactcap. Exit status 0 when it verifies, 1 when not.",
     )
     verify_parser.add_argument("certificate", help="certificate file")
+    plot_parser = commands.add_parser(
+        "plot",
+        help="draw the polygon with its grasps and capturing intervals (PNG, SVG or PDF)",
+        description=(
+            "Draw the polygon with its best grasps as in the paper's Fig. 8: the fingers of "
+            "the immobilizing configuration as circles, the largest opening D* as a solid "
+            "segment on the grasp axis. Colours are grasp types, or the float checker's "
+            "verdicts with --colour-by verdict."
+        ),
+    )
+    plot_parser.add_argument("polygon", help="polygon file")
+    plot_parser.add_argument("-o", "--output", required=True, help="figure: .png, .svg or .pdf")
+    plot_parser.add_argument(
+        "--grasps",
+        choices=["ranked", "all"],
+        default="ranked",
+        help="ranked: immobilizing squeezing grasps, widest interval first (default); "
+        "all: every grasp in output order",
+    )
+    plot_parser.add_argument(
+        "--top", type=int, default=3, help="how many grasps to draw (default 3; 0 for all)"
+    )
+    plot_parser.add_argument("--types", help="only these grasp types, e.g. 1 or 1,2")
+    plot_parser.add_argument(
+        "--colour-by",
+        "--color-by",
+        choices=["type", "verdict"],
+        default="type",
+        help="type (default), or verdict: run the checker and colour every grasp it judged",
+    )
+    plot_parser.add_argument("--size", default="800x600", help="WIDTHxHEIGHT pixels (800x600)")
+    plot_parser.add_argument("--dpi", type=int, default=100)
+    plot_parser.add_argument("--label-vertices", action="store_true", help="number the vertices")
+    plot_parser.add_argument("--merge-collinear", action="store_true")
+    plot_parser.add_argument(
+        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+    )
     batch_parser = commands.add_parser(
         "batch",
         help="analyse a folder or a JSON Lines file of polygons, resumably, on every core",
@@ -241,6 +279,91 @@ def _run_verify(arguments: argparse.Namespace) -> int:
     return verify_main([arguments.certificate])
 
 
+def _type_list(text: str) -> list[int]:
+    """``--types``: a comma-separated list of grasp types 1..6."""
+    try:
+        types = [int(t) for t in text.split(",")]
+    except ValueError:
+        types = []
+    if not types or not set(types) <= set(range(1, 7)):
+        raise InputError(f"--types must be a comma-separated list of 1..6, got {text!r}")
+    return types
+
+
+def _size(text: str) -> tuple[int, int]:
+    """``--size WxH`` in pixels."""
+    width, _, height = text.lower().partition("x")
+    if not (width.isdigit() and height.isdigit() and int(width) > 0 and int(height) > 0):
+        raise InputError(f"--size must be WIDTHxHEIGHT in pixels, such as 800x600, got {text!r}")
+    if int(width) > 20000 or int(height) > 20000:
+        raise InputError(f"--size {text} is too large (at most 20000 pixels a side)")
+    return int(width), int(height)
+
+
+def _run_plot(arguments: argparse.Namespace) -> int:
+    import tempfile
+    from pathlib import Path
+
+    output = Path(arguments.output)
+    if output.suffix.lower() not in {".png", ".svg", ".pdf"}:
+        raise InputError(f"{output}: the figure must be a .png, .svg or .pdf file")
+    size = _size(arguments.size)
+    if not 1 <= arguments.dpi <= 2400:
+        raise InputError(f"--dpi must be between 1 and 2400, got {arguments.dpi}")
+    if arguments.top < 0:
+        raise InputError(f"--top must be 0 (every grasp) or more, got {arguments.top}")
+    types = None if arguments.types is None else set(_type_list(arguments.types))
+    try:
+        from exactcap.plotting import plot_analysis, plot_check
+    except ImportError as error:
+        raise InputError(
+            f"exactcap plot needs matplotlib: pip install 'exactcap[plot]' ({error})"
+        ) from None
+    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    if arguments.colour_by == "verdict":
+        from exactcap.checker import check
+
+        report = check(polygon, include_stretching=arguments.stretching)
+
+        def draw(path: Path) -> None:
+            plot_check(report, path, size=size, dpi=arguments.dpi)
+
+    else:
+        analysis = analyse(polygon, include_stretching=arguments.stretching)
+
+        def draw(path: Path) -> None:
+            plot_analysis(
+                analysis,
+                path,
+                grasps=arguments.grasps,
+                top=arguments.top or None,
+                types=types,
+                size=size,
+                dpi=arguments.dpi,
+                label_vertices=arguments.label_vertices,
+            )
+
+    # draw into a temporary file beside the output, then rename: a failure leaves no half figure
+    directory = output.parent if str(output.parent) else Path(".")
+    try:
+        descriptor, name = tempfile.mkstemp(
+            dir=directory, prefix=f".{output.name}.", suffix=output.suffix
+        )
+    except OSError as error:
+        raise InputError(f"{output}: cannot write: {error.strerror or error}") from None
+    os.close(descriptor)
+    temporary = Path(name)
+    try:
+        draw(temporary)
+        temporary.replace(output)
+    except OSError as error:
+        raise InputError(f"{output}: cannot write: {error.strerror or error}") from None
+    finally:
+        temporary.unlink(missing_ok=True)
+    print(f"exactcap plot: wrote {output}", file=sys.stderr)
+    return EXIT_OK
+
+
 def _run_fuzz(arguments: argparse.Namespace) -> int:
     try:
         from exactcap.fuzz import FAMILIES, fuzz, load_function
@@ -253,15 +376,10 @@ def _run_fuzz(arguments: argparse.Namespace) -> int:
         )
     if arguments.max_examples < 1:
         raise InputError(f"--max-examples must be at least 1, got {arguments.max_examples}")
-    try:
-        types = [int(t) for t in arguments.types.split(",")]
-    except ValueError:
-        raise InputError(
-            f"--types must be a comma-separated list of 1..6, got {arguments.types!r}"
-        ) from None
+    types = _type_list(arguments.types)
     kinds = arguments.kinds.split(",")
-    if not set(kinds) <= {"squeezing", "stretching"} or not set(types) <= set(range(1, 7)):
-        raise InputError("--types takes 1..6 and --kinds squeezing and/or stretching")
+    if not set(kinds) <= {"squeezing", "stretching"}:
+        raise InputError(f"--kinds takes squeezing and/or stretching, got {arguments.kinds!r}")
     function = load_function(arguments.function)
     report = fuzz(
         function,
@@ -337,6 +455,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "certify": _run_certify,
         "verify": _run_verify,
         "batch": _run_batch,
+        "plot": _run_plot,
     }
     try:
         return runners[arguments.command](arguments)

@@ -15,10 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-
-pytest.importorskip("matplotlib")
-pytest.importorskip("fontTools")
-
+import shapely
 import sympy
 from fontTools.pens.basePen import decomposeQuadraticSegment
 from fontTools.pens.recordingPen import RecordingPen
@@ -135,7 +132,6 @@ def test_a_rounded_vertex_is_caught() -> None:
 
 @pytest.mark.parametrize("character", list(GALLERY))
 def test_every_bundled_glyph_is_simple_and_strictly_non_degenerate(character: str) -> None:
-    shapely = pytest.importorskip("shapely")
     document = json.loads((EXAMPLES / f"glyph-{character}.json").read_text())
     polygon = load_polygon(EXAMPLES / f"glyph-{character}.json")  # exact validation
     vertices = polygon.vertices
