@@ -12,7 +12,9 @@ Colours tell grasp types apart (:data:`TYPE_COLOURS`) or, in :func:`plot_check`,
 checker's verdicts (:data:`VERDICT_COLOURS`). Floats appear only here, for drawing: every
 coordinate drawn is the correctly rounded double of an exact result, and ``D*`` is the
 correctly rounded square root of the exact ``D*^2``. Needs matplotlib
-(``pip install 'exactcap[plot]'``); the backend is Agg, so no display is needed.
+(``pip install 'exactcap[plot]'``). Figures written to a file are bare matplotlib
+``Figure`` objects, so no display and no pyplot state is involved; without a path the figure
+is a pyplot one, for notebooks and interactive use.
 
 Cost: O(n + k) drawing calls for ``k`` grasps, after the analysis.
 """
@@ -38,6 +40,7 @@ __all__ = [
     "TYPE_COLOURS",
     "VERDICT_COLOURS",
     "GraspDrawing",
+    "draw_cone",
     "draw_decisions",
     "draw_grasp",
     "draw_polygon",
@@ -111,13 +114,19 @@ class GraspDrawing:
         return cls(grasp.fingers, grasp.family, opening)
 
 
-def _pyplot() -> Any:
-    import matplotlib
+def _new_figure(
+    figsize: tuple[float, float], dpi: int, to_file: bool, **grid: Any
+) -> tuple[Any, Any]:
+    """A figure and its axes: a bare ``Figure`` for files (no pyplot state, no backend
+    switch), a pyplot figure for display (notebooks show it with ``plt.show()``)."""
+    if to_file:
+        from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")  # files only; no display needed
+        figure = Figure(figsize=figsize, dpi=dpi)
+        return figure, figure.subplots(**grid)
     import matplotlib.pyplot as plt
 
-    return plt
+    return plt.subplots(figsize=figsize, dpi=dpi, **grid)
 
 
 def _extent(polygon: Polygon) -> float:
@@ -152,6 +161,34 @@ def draw_polygon(ax: Any, polygon: Polygon, *, label_vertices: bool = False) -> 
             )
     ax.set_aspect("equal")
     ax.axis("off")
+
+
+def draw_cone(ax: Any, polygon: Polygon, vertex: int, *, length: float | None = None) -> None:
+    """The cone of a vertex's lines of force (paper Fig. 2): its edges' inward normals.
+
+    Drawn as two rays from the vertex along the normals, ``length`` long (default 40% of
+    the polygon's extent), with the open cone between them shaded. ``vertex`` is a user
+    index of a vertex that was not merged away.
+    """
+    ring = polygon.ring
+    if vertex not in ring.user_vertex:
+        raise ValueError(f"vertex {vertex} is not a vertex of the polygon's ring (merged?)")
+    k = ring.user_vertex.index(vertex)
+    x, y = (nearest_float(c) for c in ring.points[k])
+    reach = length if length is not None else 0.4 * _extent(polygon)
+    ends = []
+    for dx, dy in (ring.cone_a[k], ring.cone_b[k]):
+        norm = math.hypot(dx, dy)
+        ends.append((x + reach * dx / norm, y + reach * dy / norm))
+    for ex, ey in ends:
+        ax.plot([x, ex], [y, ey], color="#555555", linewidth=0.8, linestyle="--", zorder=2)
+    ax.fill(
+        [x, ends[0][0], ends[1][0]],
+        [y, ends[0][1], ends[1][1]],
+        color="#999999",
+        alpha=0.15,
+        zorder=2,
+    )
 
 
 def draw_grasp(
@@ -234,30 +271,27 @@ def _selected(
     return chosen if top is None else chosen[:top]
 
 
-def _figure(size: tuple[int, int], dpi: int) -> tuple[Any, Any, Any]:
+def _figure(size: tuple[int, int], dpi: int, path: str | Path | None) -> tuple[Any, Any]:
     if size[0] <= 0 or size[1] <= 0 or dpi <= 0:
         raise ValueError(f"size and dpi must be positive, got {size[0]}x{size[1]} at {dpi} dpi")
-    plt = _pyplot()
-    figure, ax = plt.subplots(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi)
-    return plt, figure, ax
+    return _new_figure((size[0] / dpi, size[1] / dpi), dpi, path is not None)
 
 
-def _finish(plt: Any, figure: Any, ax: Any, path: str | Path | None, dpi: int) -> Any:
+def _finish(figure: Any, ax: Any, path: str | Path | None, dpi: int) -> Any:
     if ax.get_legend_handles_labels()[0]:
         ax.legend(loc="upper left", fontsize=7, frameon=False, bbox_to_anchor=(1.0, 1.0))
     figure.subplots_adjust(left=0.02, right=0.70, top=0.92, bottom=0.02)
     if path is not None:
-        _save(plt, figure, path, dpi)
+        _save(figure, path, dpi)
     return figure
 
 
-def _save(plt: Any, figure: Any, path: str | Path, dpi: int) -> None:
-    """Write and close the figure reproducibly: no dates, fixed SVG ids."""
+def _save(figure: Any, path: str | Path, dpi: int) -> None:
+    """Write the figure reproducibly: no dates, fixed SVG ids."""
     import matplotlib
 
     with matplotlib.rc_context({"svg.hashsalt": "exactcap"}):
         figure.savefig(str(path), dpi=dpi, metadata=_metadata(Path(path).suffix.lower()))
-    plt.close(figure)
 
 
 def _metadata(suffix: str) -> dict[str, Any] | None:
@@ -287,14 +321,14 @@ def plot_analysis(
     ``grasps="ranked"`` takes the immobilizing squeezing grasps widest interval first (the
     paper's ranking); ``"all"`` every grasp in output order. ``types`` keeps only those
     grasp types. Written to ``path`` (PNG, SVG or PDF by its suffix) when given, exactly
-    ``size`` pixels at ``dpi`` for PNG; returns the matplotlib figure (closed once written).
+    ``size`` pixels at ``dpi`` for PNG; returns the matplotlib figure.
     """
-    plt, figure, ax = _figure(size, dpi)
+    figure, ax = _figure(size, dpi, path)
     draw_polygon(ax, analysis.polygon, label_vertices=label_vertices)
     for rank, grasp in enumerate(_selected(analysis, grasps, top, types), start=1):
         draw_grasp(ax, analysis.polygon, grasp, label=_grasp_label(rank, grasp))
     ax.set_title(title or (analysis.polygon.name or "polygon"), fontsize=9)
-    return _finish(plt, figure, ax, path, dpi)
+    return _finish(figure, ax, path, dpi)
 
 
 def _feature_key(features: tuple[Feature, Feature]) -> tuple[tuple[str, int], ...]:
@@ -314,7 +348,7 @@ def plot_check(
     Grasps the exact core found are drawn from the exact result (solid); grasps only the
     float twin found are drawn from the twin's doubles (dashed), since they do not exist.
     """
-    plt, figure, ax = _figure(size, dpi)
+    figure, ax = _figure(size, dpi, path)
     polygon = report.polygon
     draw_polygon(ax, polygon, label_vertices=True)
     exact = {(g.kind, _feature_key(g.features)): g for g in report.exact.grasps}
@@ -329,28 +363,44 @@ def plot_check(
             drawing = GraspDrawing.of_float_grasp(twin[key])
             draw_grasp(ax, polygon, drawing, colour=colour, label=label, linestyle="--")
     ax.set_title(title or f"float twin vs exact: {polygon.name or 'polygon'}", fontsize=9)
-    return _finish(plt, figure, ax, path, dpi)
+    return _finish(figure, ax, path, dpi)
 
 
-def draw_decisions(ax: Any, records: Sequence[DecisionRecord]) -> None:
-    """A picture of float decisions: each float value with its error bound, and the exact value.
+def draw_decisions(ax: Any, records: Sequence[DecisionRecord], *, reach: float = 3.0) -> None:
+    """A picture of float decisions: each float value against its proven error bound.
 
-    One row per record: the bar is ``float value +- bound`` (the range the true value of
-    the float evaluation's expression may lie in), the cross the exact value on the exact
-    input. A bar that straddles zero is an uncertified decision; a cross on the other side
-    of zero from the float value is a flipped one. Values are scaled by the largest bound so
-    that rows of different magnitudes share the axis.
+    One row per record, in units of the record's own bound: the bar is ``float value +-
+    bound`` (where the exact value of the evaluated expression must lie), the cross is the
+    exact value on the exact input. A bar clear of zero is a certified sign; a bar across
+    zero is an uncertified decision, fragile if the cross is on the float value's side (or
+    on zero when zero is what was asked) and flipped if not. Values beyond ``reach`` bounds
+    are drawn at the edge as triangles. Colours: certified green, fragile orange, flipped red.
     """
-    scale = max((r.bound for r in records), default=1.0) or 1.0
+    colours = {"certified": "#2ca02c", "fragile": "#ff7f0e", "flipped": "#d62728"}
+
+    def scaled(value: float, bound: float) -> float:
+        if bound == 0:  # evaluated exactly: any nonzero value is beyond every reach
+            return 0.0 if value == 0 else math.copysign(math.inf, value)
+        return value / bound
+
     for row, record in enumerate(records):
-        colour = {"certified": "#2ca02c", "fragile": "#ff7f0e", "flipped": "#d62728"}[record.status]
-        centre = record.float_value / scale
-        ax.errorbar(centre, row, xerr=record.bound / scale, fmt="o", color=colour, capsize=3)
-        ax.plot(nearest_float(record.exact_value) / scale, row, "kx")
+        colour = colours[record.status]
+        centre = scaled(record.float_value, record.bound)
+        exact = scaled(nearest_float(record.exact_value), record.bound)
+        if abs(centre) > reach:
+            ax.plot(math.copysign(reach, centre), row, ">" if centre > 0 else "<", color=colour)
+        else:
+            ax.errorbar(
+                centre, row, xerr=1.0 if record.bound else 0.0, fmt="o", color=colour, capsize=3
+            )
+        if abs(exact) <= reach:
+            ax.plot(exact, row, "x", color="#000000", markersize=7)
     ax.axvline(0.0, color="#333333", linewidth=0.8)
+    ax.set_xlim(-reach * 1.05, reach * 1.05)
+    ax.set_ylim(-0.5, len(records) - 0.5)
     ax.set_yticks(range(len(records)))
-    ax.set_yticklabels([f"{r.subject} ({r.status})" for r in records], fontsize=7)
-    ax.set_xlabel(f"value / {scale:.3g} (o float +- bound, x exact)", fontsize=8)
+    ax.set_yticklabels([f"{r.subject}: {r.name}" for r in records], fontsize=6)
+    ax.set_xlabel("value / error bound (o float +- bound, x exact)", fontsize=8)
 
 
 def gallery(
@@ -365,14 +415,10 @@ def gallery(
     """A grid of polygons, each with its ``top`` widest-interval grasps and its counts."""
     if columns <= 0:
         raise ValueError(f"columns must be positive, got {columns}")
-    plt = _pyplot()
     rows = max(1, math.ceil(len(analyses) / columns))
-    figure, axes = plt.subplots(
-        rows,
-        columns,
-        figsize=(columns * size_per_panel[0] / dpi, rows * size_per_panel[1] / dpi),
-        dpi=dpi,
-        squeeze=False,
+    figsize = (columns * size_per_panel[0] / dpi, rows * size_per_panel[1] / dpi)
+    figure, axes = _new_figure(
+        figsize, dpi, path is not None, nrows=rows, ncols=columns, squeeze=False
     )
     for index, ax in enumerate(axes.flat):
         if index >= len(analyses):
@@ -388,5 +434,5 @@ def gallery(
         ax.set_title(f"{analysis.polygon.name or index}: {ones} type-1, {twos} type-2", fontsize=7)
     figure.tight_layout()
     if path is not None:
-        _save(plt, figure, path, dpi)
+        _save(figure, path, dpi)
     return figure

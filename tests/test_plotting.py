@@ -12,6 +12,10 @@ import io
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import matplotlib
+
+matplotlib.use("Agg")  # headless: the figure drawn for display below goes nowhere
+
 import matplotlib.pyplot as plt
 import pytest
 from PIL import Image as PIL_Image
