@@ -171,7 +171,8 @@ def _parser() -> argparse.ArgumentParser:
         "--color-by",
         choices=["type", "verdict"],
         default="type",
-        help="type (default), or verdict: run the checker and colour every grasp it judged",
+        help="type (default), or verdict: run the checker and draw every grasp it judged, "
+        "coloured certified, fragile or wrong (--grasps, --top and --types do not apply)",
     )
     plot_parser.add_argument("--size", default="800x600", help="WIDTHxHEIGHT pixels (800x600)")
     plot_parser.add_argument("--dpi", type=int, default=100)

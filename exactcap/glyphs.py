@@ -41,6 +41,7 @@ __all__ = [
     "dejavu_sans_path",
     "glyph_outline",
     "glyph_polygon",
+    "outline_polygon",
     "write_gallery",
 ]
 
@@ -169,19 +170,27 @@ def glyph_outline(character: str, font_path: Path | None = None) -> Outline:
     return max(outlines, key=lambda o: abs(_area2([s[0] for s in o.segments])))
 
 
-def glyph_polygon(character: str, font_path: Path | None = None) -> Polygon:
-    """The exact simple polygon of a glyph's outer contour under the module's rule."""
-    outline = glyph_outline(character, font_path)
+def outline_polygon(outline: Outline, name: str | None = None) -> Polygon:
+    """The exact simple polygon of one contour under the module's rule (steps 2 to 4).
+
+    Arcs are sampled at ``t = k/s`` for ``s = 4, 8, 16, 32`` until the cleaned points
+    form a valid simple polygon; :class:`InputError` names the last problem otherwise.
+    Cost: O(s * m) points for ``m`` segments, then O(n log n) validation per attempt.
+    """
     last_error: PolygonError | None = None
     steps = 4
     while steps <= 32:
-        points = _cleaned(_sampled(outline, steps))
         try:
-            return Polygon(points, name=f"DejaVu Sans {character!r}")
+            return Polygon(_cleaned(_sampled(outline, steps)), name=name)
         except PolygonError as error:
             last_error = error
             steps *= 2
-    raise InputError(f"the glyph {character!r} gives no simple polygon: {last_error}")
+    raise InputError(f"{name or 'the outline'} gives no simple polygon: {last_error}")
+
+
+def glyph_polygon(character: str, font_path: Path | None = None) -> Polygon:
+    """The exact simple polygon of a glyph's outer contour (DejaVu Sans by default)."""
+    return outline_polygon(glyph_outline(character, font_path), name=f"DejaVu Sans {character!r}")
 
 
 def write_gallery(folder: str | Path, characters: Iterable[str] = GALLERY) -> list[Path]:

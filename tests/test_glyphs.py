@@ -23,7 +23,14 @@ from fontTools.ttLib import TTFont
 
 from exactcap import Polygon
 from exactcap.errors import InputError
-from exactcap.glyphs import GALLERY, dejavu_sans_path, glyph_polygon, write_gallery
+from exactcap.glyphs import (
+    GALLERY,
+    Outline,
+    dejavu_sans_path,
+    glyph_polygon,
+    outline_polygon,
+    write_gallery,
+)
 from exactcap.io import load_polygon
 
 EXAMPLES = Path(__file__).parent.parent / "examples" / "glyphs"
@@ -183,3 +190,25 @@ def test_missing_glyphs_are_clear_errors() -> None:
 def test_glyph_polygons_are_polygons() -> None:
     assert isinstance(glyph_polygon("L"), Polygon)
     assert glyph_polygon("L").name == "DejaVu Sans 'L'"
+
+
+def test_sampling_is_refined_until_the_chords_stop_crossing() -> None:
+    """Arc y = 200 t (1 - t) over x = 100 t, closed by two lines through (62.5, 45).
+
+    (62.5, 45) is under the arc (46.875 there) but above the chord between the arc's
+    points at t = 1/2 and 3/4 (43.75 there): at s = 4 the closing line crosses that chord,
+    at s = 8 the arc's point (62.5, 46.875) is directly above it and the polygon is simple.
+    """
+    f = Fraction
+    apex, inner = (f(62.5), f(45)), [(f(0), f(0)), (f(50), f(100)), (f(100), f(0))]
+    outline = Outline(((inner[0], inner[1], inner[2]), (inner[2], apex), (apex, inner[0])))
+    polygon = outline_polygon(outline, name="crescent")
+    assert (f(62.5), f(46.875)) in polygon.vertices  # t = 5/8: sampled at s = 8
+    assert len(polygon) == 10  # the two ends, the 7 arc points of s = 8, the apex
+    too_tight = Outline(((inner[0], inner[1], inner[2]), (inner[2], (f(62.5), f("46.87"))),
+                         ((f(62.5), f("46.87")), inner[0])))  # fmt: skip
+    assert len(outline_polygon(too_tight)) > len(polygon)  # needs s = 16 or more
+    crossing = Outline(((inner[0], inner[1], inner[2]), (inner[2], (f(50), f(60))),
+                        ((f(50), f(60)), inner[0])))  # fmt: skip
+    with pytest.raises(InputError, match="gives no simple polygon"):
+        outline_polygon(crossing)  # (50, 60) is above the arc itself: never simple
