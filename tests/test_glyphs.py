@@ -205,9 +205,11 @@ def test_sampling_is_refined_until_the_chords_stop_crossing() -> None:
     polygon = outline_polygon(outline, name="crescent")
     assert (f(62.5), f(46.875)) in polygon.vertices  # t = 5/8: sampled at s = 8
     assert len(polygon) == 10  # the two ends, the 7 arc points of s = 8, the apex
-    too_tight = Outline(((inner[0], inner[1], inner[2]), (inner[2], (f(62.5), f("46.87"))),
-                         ((f(62.5), f("46.87")), inner[0])))  # fmt: skip
-    assert len(outline_polygon(too_tight)) > len(polygon)  # needs s = 16 or more
+    # (56.25, 49) is above the chords of s = 4 and 8 there (46.875, 48.4375) and under the
+    # arc (49.21875, its point at t = 9/16): s = 16 is needed
+    tighter = Outline(((inner[0], inner[1], inner[2]), (inner[2], (f(56.25), f(49))),
+                       ((f(56.25), f(49)), inner[0])))  # fmt: skip
+    assert len(outline_polygon(tighter)) == 18
     crossing = Outline(((inner[0], inner[1], inner[2]), (inner[2], (f(50), f(60))),
                         ((f(50), f(60)), inner[0])))  # fmt: skip
     with pytest.raises(InputError, match="gives no simple polygon"):
