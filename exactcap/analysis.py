@@ -297,10 +297,26 @@ def _rank(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> 
     running_low = np.minimum.accumulate(low)
     starts = np.flatnonzero(np.concatenate([[True], high[1:] < running_low[:-1]]))
     ends = np.concatenate([starts[1:], [len(rows)]])
-    # Singleton clusters are already in their place; only the others need exact work.
-    for start, end in zip(starts[ends - starts > 1], ends[ends - starts > 1], strict=True):
+    # Singleton clusters are already in their place, and so are clusters of rows with one
+    # and the same exact (lo^2, hi^2) (congruent features, as in combs): they tie, and the
+    # lexsort put them in key order. Only the others need exact work.
+    uniform = _uniform_clusters(table, rows, starts)
+    multiple = (ends - starts > 1) & ~uniform
+    for start, end in zip(starts[multiple], ends[multiple], strict=True):
         rows[start:end] = _exactly_sorted(ring, table, keys, rows[start:end])
     return rows
+
+
+def _uniform_clusters(table: GraspTable, rows: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """For each cluster, whether all its rows have the same proven-exact ``(lo^2, hi^2)``."""
+    lo2, hi2 = table.lo2[rows], table.hi2[rows]
+    exact_point = (lo2[:, 0] == lo2[:, 1]) & (hi2[:, 0] == hi2[:, 1])
+    if table.exact:  # rows the fallback computed carry no proven float values
+        exact_point &= ~np.isin(rows, np.fromiter(table.exact, dtype=np.int64))
+    cluster = np.repeat(np.arange(len(starts)), np.diff(np.append(starts, len(rows))))
+    first = starts[cluster]
+    same = exact_point & (lo2[:, 0] == lo2[first, 0]) & (hi2[:, 0] == hi2[first, 0])
+    return np.logical_and.reduceat(same, starts)
 
 
 def _exact_pairs(

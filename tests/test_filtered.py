@@ -5,6 +5,7 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from benchmarks.polygons import comb_polygon
 from exactcap import Polygon, analyse
 from exactcap.analysis import iter_tables
 from exactcap.engine import FilterStats
@@ -41,6 +42,41 @@ def test_filtered_equals_unfiltered(vertices, stretching) -> None:
     filtered = analyse(polygon, include_stretching=stretching)
     # Same grasps, same exact values and witnesses, same order.
     assert list(filtered.grasps) == unfiltered(polygon, stretching)
+
+
+def test_combs_rank_exact_ties_like_the_unfiltered_path() -> None:
+    """Combs have many congruent grasps (one exact width shared by whole clusters), which
+    the ranking orders by key without comparing square roots; a perturbed tooth breaks
+    one cluster's uniformity, which must then be sorted exactly."""
+    for vertices in (comb_polygon(40), comb_polygon(64)):
+        polygon = Polygon(vertices)
+        assert list(analyse(polygon).grasps) == unfiltered(polygon, "immobilizing")
+        bent = list(vertices)
+        bent[2] = (bent[2][0], 2)  # the first bottom notch's apex, one unit higher
+        polygon = Polygon(bent)
+        assert list(analyse(polygon).grasps) == unfiltered(polygon, "immobilizing")
+
+
+def test_uniform_clusters_are_exactly_the_clusters_of_one_exact_pair() -> None:
+    import numpy as np
+
+    from exactcap.analysis import _uniform_clusters
+
+    table = analyse(Polygon(comb_polygon(40))).table
+    ranked = np.flatnonzero(table.witness >= 0)
+    pairs = [(tuple(table.lo2[r]), tuple(table.hi2[r])) for r in ranked]
+    assert all(lo[0] == lo[1] and hi[0] == hi[1] for lo, hi in pairs)  # proven exact floats
+    same = [r for r, p in zip(ranked, pairs, strict=True) if p == pairs[0]]
+    other = next(r for r, p in zip(ranked, pairs, strict=True) if p != pairs[0])
+    assert len(same) >= 2
+    rows = np.array([*same, same[0], other, same[1]], dtype=np.int64)
+    starts = np.array([0, len(same)], dtype=np.int64)  # cluster 0: one pair; cluster 1: two
+    assert _uniform_clusters(table, rows, starts).tolist() == [True, False]
+    table.exact[int(same[0])] = None  # type: ignore[assignment]  # a fallback row: not proven
+    try:
+        assert _uniform_clusters(table, rows[: len(same)], starts[:1]).tolist() == [False]
+    finally:
+        del table.exact[int(same[0])]
 
 
 def test_merged_polygon_identical() -> None:
