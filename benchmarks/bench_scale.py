@@ -5,7 +5,10 @@ Usage: ``python -m benchmarks.bench_scale [--sizes 30 1000 10000 100000] [--fami
 Every measurement runs in a fresh subprocess (wall time and peak resident memory of that
 process alone). Modes: ``all`` enumerates every grasp type (n <= 10^4); ``types12`` only
 the immobilizing types 1 and 2 (every n), streamed in bounded memory at n = 10^5 (the
-rows are counted and the widest interval kept, nothing else is stored). The naive brute
+rows are counted, nothing else is stored). A measurement shorter than a second is repeated
+in the same process (up to five runs, about a second in all) and the fastest run is
+reported, so that first-call costs (lazy imports, numpy warm-up) do not dominate the
+sub-second rows; longer ones run once. The naive brute
 force (``tests/reference.py``, Fractions throughout, all types) runs where it finishes in
 reasonable time (n <= 1000). Printed: seconds, peak MiB, rows, the ratios exact / twin and
 naive / exact, how the exact filter decided (certified wholesale as small integers, by
@@ -41,34 +44,37 @@ def measure(family: str, n: int, engine: str, mode: str) -> dict[str, Any]:
     vertices = FAMILIES[family](n)
     types = None if mode == "all" else {1, 2}
     result: dict[str, Any] = {}
-    start = time.perf_counter()
-    if engine == "exact":
-        polygon = Polygon(vertices)
-        if mode == "stream":
-            stats = FilterStats()
-            rows = 0
-            for table in iter_tables(polygon, types={1, 2}, stats=stats):
-                rows += len(table)
-            result["stats"] = stats.__dict__
-        else:
+
+    def job() -> int:
+        if engine == "exact":
+            polygon = Polygon(vertices)
+            if mode == "stream":
+                stats = FilterStats()
+                rows = 0
+                for table in iter_tables(polygon, types={1, 2}, stats=stats):
+                    rows += len(table)
+                result["stats"] = stats.__dict__
+                return rows
             analysis = analyse(polygon, include_stretching="all", types=types)
-            rows = len(analysis.table)
             result["stats"] = analysis.stats.__dict__
-    elif engine == "twin":
-        doubles = [(float(x), float(y)) for x, y in vertices]
-        if mode == "stream":
-            rows = sum(len(part.shape) for part in iter_float_rows(doubles, types={1, 2}))
-        else:
-            rows = len(float_analyse(doubles, include_stretching="all", types=types))
-    else:
+            return len(analysis.table)
+        if engine == "twin":
+            doubles = [(float(x), float(y)) for x, y in vertices]
+            if mode == "stream":
+                return sum(len(part.shape) for part in iter_float_rows(doubles, types={1, 2}))
+            return len(float_analyse(doubles, include_stretching="all", types=types))
         records = reference_grasps(vertices)
-        rows = (
-            len(records)
-            if mode == "all"
-            else sum(1 for r in records if r[0] in (1, 2) and r[1] == "squeezing")
-        )
-    result["seconds"] = time.perf_counter() - start
-    result["rows"] = rows
+        if mode == "all":
+            return len(records)
+        return sum(1 for r in records if r[0] in (1, 2) and r[1] == "squeezing")
+
+    timings: list[float] = []
+    while not timings or (sum(timings) < 1.0 and len(timings) < 5):
+        start = time.perf_counter()
+        result["rows"] = job()
+        timings.append(time.perf_counter() - start)
+    result["seconds"] = min(timings)
+    result["runs"] = len(timings)
     result["peak_mib"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     return result
 
