@@ -158,14 +158,16 @@ def iter_tables(
     include_stretching: StretchingChoice = "immobilizing",
     types: Iterable[int] | None = None,
     chunk_rows: int = 256,
+    max_rows: int = 1 << 17,
     stats: FilterStats | None = None,
 ) -> Iterator[GraspTable]:
     """Stream the analysis as tables of certified rows, in enumeration order (not ranked).
 
-    Memory stays bounded by one chunk of ``chunk_rows`` ring rows; use this for polygons
-    whose grasps do not fit in memory at once. ``types`` restricts the search (for
-    example ``{1, 2}``: only concave vertices are visited). ``stats``, if given, collects
-    the filter's counters.
+    Each table holds the grasps of at most ``chunk_rows`` ring rows and is cut early once
+    it reaches ``max_rows`` candidate grasps, so memory stays bounded by one table however
+    large the polygon; use this for polygons whose grasps do not fit in memory at once.
+    ``types`` restricts the search (for example ``{1, 2}``: only concave vertices are
+    visited). ``stats``, if given, collects the filter's counters.
     """
     allowed = _ALL_TYPES if types is None else frozenset(int(t) for t in types)
     if not allowed <= _ALL_TYPES:
@@ -182,6 +184,7 @@ def iter_tables(
         parallel_classes=classes,
         edge_directions=directions,
         chunk_rows=chunk_rows,
+        max_pairs=max_rows,
     ):
         table = _block_table(policy, block, include_stretching, allowed)
         if len(table):

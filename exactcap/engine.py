@@ -376,6 +376,7 @@ def enumerate_pairs(
     parallel_classes: dict[int, np.ndarray] | None = None,
     edge_directions: EdgeDirections | None = None,
     chunk_rows: int | None = None,
+    max_pairs: int | None = None,
 ) -> Iterator[PairBlock]:
     """Visit every candidate of the given shapes, row by row, and yield the accepted ones.
 
@@ -383,7 +384,9 @@ def enumerate_pairs(
     candidates of types 1 and 2. ``parallel_classes`` maps an edge to the edges that can be
     antiparallel to it (exact direction hashing), ``edge_directions`` prunes vertex-edge
     candidates by an exact cone range query; without them every pair is tested, as the twin
-    does. Blocks are yielded every ``chunk_rows`` rows (all at once when ``None``).
+    does. Blocks are yielded every ``chunk_rows`` rows (all at once when ``None``), and
+    as soon as ``max_pairs`` accepted pairs have gathered (so that a block's later interval
+    work stays bounded however long the rows are).
     """
     ring = policy.ring
     size = ring.size
@@ -394,6 +397,7 @@ def enumerate_pairs(
         cols_out: list[np.ndarray] = []
         kinds_out: list[np.ndarray] = []
         row_indices = concave if shape != "edge-edge" else everyone
+        pending = 0
         build: Callable[..., dict[str, Decision]]
         for count, raw_row in enumerate(row_indices, start=1):
             row = int(raw_row)
@@ -420,7 +424,11 @@ def enumerate_pairs(
                         rows_out.append(np.full(len(accepted), row))
                         cols_out.append(accepted)
                         kinds_out.append(np.full(len(accepted), kind_index))
-            if chunk_rows is not None and count % chunk_rows == 0 and rows_out:
+                        pending += len(accepted)
+            full = (chunk_rows is not None and count % chunk_rows == 0) or (
+                max_pairs is not None and pending >= max_pairs
+            )
+            if full and rows_out:
                 yield PairBlock(
                     shape,
                     _concat(rows_out, np.int64),
@@ -428,6 +436,7 @@ def enumerate_pairs(
                     _concat(kinds_out, np.int8),
                 )
                 rows_out, cols_out, kinds_out = [], [], []
+                pending = 0
         yield PairBlock(
             shape,
             _concat(rows_out, np.int64),
