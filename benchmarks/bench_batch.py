@@ -1,8 +1,9 @@
 """Batch throughput: one process vs the process pool vs Dask on a LocalCluster.
 
-Usage: ``python -m benchmarks.bench_batch [--copies 300] [--workers N]``
+Usage: ``python -m benchmarks.bench_batch [--copies 40] [--workers N]``
 
-The dataset is the bundled example polygons (``examples/*.json``, not the grasp lists),
+The dataset is the bundled example polygons (``examples/**/*.json``, not the grasp lists:
+the three hand examples, the Section V polygons and the glyph gallery, 7 to 101 vertices),
 each copied ``--copies`` times into a temporary folder. Prints polygons per second for a
 plain loop in this process, for ``exactcap batch``'s process pool and for its Dask engine
 (a LocalCluster of the same number of workers), the speed-ups, and checks that the three
@@ -25,16 +26,18 @@ ROOT = Path(__file__).parent.parent
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--copies", type=int, default=300)
+    parser.add_argument("--copies", type=int, default=40)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     arguments = parser.parse_args()
-    sources = [p for p in sorted((ROOT / "examples").glob("*.json")) if ".grasps." not in p.name]
+    examples = ROOT / "examples"
+    sources = [p for p in sorted(examples.rglob("*.json")) if ".grasps." not in p.name]
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch) / "in"
         folder.mkdir()
         for copy in range(arguments.copies):
             for source in sources:
-                shutil.copy(source, folder / f"{copy:05d}-{source.name}")
+                name = "-".join(source.relative_to(examples).parts)
+                shutil.copy(source, folder / f"{copy:05d}-{name}")
         items = iter_items(folder)
         count = len(items)
         start = time.perf_counter()
