@@ -1,11 +1,11 @@
 """Pictures of grasps (matplotlib): the polygon, the fingers and the capturing interval.
 
 Drawn as in the paper's Fig. 8: the fingers of the immobilizing configuration are circles
-(disc fingers of radius ``r`` would be centred there for the grasp of the polygon grown by
-``r``), and the capturing interval's largest opening ``D*`` is a solid segment on the grasp
-axis, centred on the fingers' midpoint and ``D*`` long: the fingers may be placed anywhere
-up to that far apart and closing still brings the object to this grasp. The dotted segment
-joins the two fingers. Type-3 grasps (a family) are drawn as the two segments the fingers
+(markers: exactcap's fingers are points, the paper's discs reduced to their centres), and
+the capturing interval's largest opening ``D*`` is a solid segment on the grasp axis,
+centred on the fingers' midpoint and ``D*`` long: the fingers may be placed anywhere up to
+that far apart and closing still brings the object to this grasp. The dotted segment joins
+the two fingers. Type-3 grasps (a family) are drawn as the two segments the fingers
 sweep.
 
 Colours tell grasp types apart (:data:`TYPE_COLOURS`) or, in :func:`plot_check`, the
