@@ -23,11 +23,11 @@ from benchmarks.polygons import random_star_polygon, timed
 def measure(n: int) -> dict[str, Any]:
     """Times and counts for a random star polygon of ``n`` vertices."""
     from exactcap import Polygon, analyse
-    from exactcap.capture import FreeSpaceCover, openings_from_events, ranked_sinks
-    from exactcap.contact_space import contact_openings
-    from exactcap.free_space import triangulate_free_space
-    from exactcap.merge_tree import sweep_merges
-    from exactcap.release import (
+    from exactcap.cages.capture import FreeSpaceCover, openings_from_events, ranked_sinks
+    from exactcap.cages.contact_space import contact_openings
+    from exactcap.cages.free_space import triangulate_free_space
+    from exactcap.cages.merge_tree import sweep_merges
+    from exactcap.cages.release import (
         StretchingSink,
         VertexPairCover,
         release_openings,

@@ -22,10 +22,10 @@ from benchmarks.polygons import random_star_polygon, timed
 def row(n: int, check: bool) -> str:
     """One line of the table for a random star polygon of ``n`` vertices."""
     from exactcap import Polygon, analyse
-    from exactcap.disc_checker import check_disc
-    from exactcap.disc_grasps import analyse_disc
-    from exactcap.grown import grow
-    from exactcap.surds import SqrtTower
+    from exactcap.arithmetic.surds import SqrtTower
+    from exactcap.discs.grasps import analyse_disc
+    from exactcap.discs.grown import grow
+    from exactcap.robustness.disc_checker import check_disc
 
     vertices = random_star_polygon(n, seed=n)
     polygon = Polygon(vertices)

@@ -37,8 +37,8 @@ def measure(family: str, n: int, engine: str, mode: str) -> dict[str, Any]:
     """One measurement, in this process: returns seconds, rows and the exact filter's stats."""
     from exactcap import Polygon, analyse
     from exactcap.analysis import iter_tables
-    from exactcap.engine import FilterStats
-    from exactcap.float_twin import float_analyse, iter_float_rows
+    from exactcap.grasps.policies import FilterStats
+    from exactcap.robustness.float_twin import float_analyse, iter_float_rows
     from tests.reference import reference_grasps
 
     vertices = FAMILIES[family](n)
@@ -92,7 +92,7 @@ def run(family: str, n: int, engine: str, mode: str) -> dict[str, Any]:
 
 def per_call(calls: int) -> None:
     from exactcap import Polygon, analyse
-    from exactcap.float_twin import float_analyse
+    from exactcap.robustness.float_twin import float_analyse
     from tests.reference import reference_grasps
 
     vertices = random_star_polygon(30, seed=30)

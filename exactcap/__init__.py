@@ -16,20 +16,21 @@ rational radius in exact square-root arithmetic::
     >>> str(discs.grasps[0].interval.lo)
     '4 + sqrt(2)/5'
 
-Modules, one job each: :mod:`~exactcap.rationals` (number policy), :mod:`~exactcap.frame`
-(integer arithmetic context), :mod:`~exactcap.predicates` and
-:mod:`~exactcap.constructions` (exact geometry), :mod:`~exactcap.validation` and
-:mod:`~exactcap.polygon` (polygon model), :mod:`~exactcap.equilibrium` and
-:mod:`~exactcap.grasps` (Section II), :mod:`~exactcap.intervals` (Section IV-B),
-:mod:`~exactcap.radicals` and :mod:`~exactcap.ranking` (exact order of widths),
-:mod:`~exactcap.analysis` (the main job), :mod:`~exactcap.io`, :mod:`~exactcap.report` and
-:mod:`~exactcap.cli` (input, output, command line). Disc fingers: :mod:`~exactcap.surds`
-(square-root towers), :mod:`~exactcap.grown` (the grown boundary),
-:mod:`~exactcap.disc_grasps`, and the float twin :mod:`~exactcap.bounded_floats` with
-:mod:`~exactcap.disc_checker`. The whole polygon (capture, convergence and release
-openings): :mod:`~exactcap.free_space`, :mod:`~exactcap.merge_tree`,
-:mod:`~exactcap.capture`, :mod:`~exactcap.release`, :mod:`~exactcap.contact_space` and
-:func:`global_results`::
+The package is layered; every import points down (a test reads them all)::
+
+    6  interfaces     cli/ (one module per subcommand), batch, interop, glyphs
+    5  output         reports/ (text and JSON, one module per subject), plotting/
+    4  on top         cages/ (whole-polygon openings)   robustness/ (float twins,
+                      checkers, fuzzing)   certificates/ (certify; verify is stdlib-only)
+    3  subjects       grasps/ (point fingers)   discs/ (disc fingers)   inputs/ (files)
+    2  geometry/      polygon model, predicates, constructions, float kernel
+    1  arithmetic/    rationals, integer frame, radicals, surds, bounded floats
+    0  errors, _version
+
+Packages on one level do not import each other. This module, and the public paths
+:mod:`exactcap.analysis`, :mod:`exactcap.fuzz`, :mod:`exactcap.strategies` and
+:mod:`exactcap.verify`, are thin re-exports that nothing inside exactcap imports. The whole
+polygon (capture, convergence and release openings)::
 
     >>> str(global_results(analyse(notched)).squeezing[0].capture.squared)
     '36'
@@ -37,19 +38,19 @@ openings): :mod:`~exactcap.free_space`, :mod:`~exactcap.merge_tree`,
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
-
-from exactcap.analysis import Analysis, analyse
-from exactcap.disc_grasps import DiscAnalysis, analyse_disc
-from exactcap.equilibrium import GraspKind
+from exactcap._version import __version__
+from exactcap.arithmetic.rationals import from_float, to_rational
+from exactcap.arithmetic.surds import SqrtTower, Surd
+from exactcap.cages.analysis import GlobalResults, global_results
+from exactcap.discs.grasps import DiscAnalysis, analyse_disc
+from exactcap.discs.grown import GrownBoundary, grow
 from exactcap.errors import ExactcapError, InputError, InvariantError, NumberError, PolygonError
-from exactcap.global_analysis import GlobalResults, global_results
-from exactcap.grasps import EdgeFeature, Grasp, GraspType, VertexFeature, find_grasps
-from exactcap.grown import GrownBoundary, grow
-from exactcap.intervals import CapturingInterval, DStarWitness
-from exactcap.polygon import Orientation, Polygon
-from exactcap.rationals import from_float, to_rational
-from exactcap.surds import SqrtTower, Surd
+from exactcap.geometry.polygon import Orientation, Polygon
+from exactcap.grasps.analysis import Analysis, analyse
+from exactcap.grasps.equilibrium import GraspKind
+from exactcap.grasps.intervals import CapturingInterval, DStarWitness
+from exactcap.grasps.model import EdgeFeature, Grasp, GraspType, VertexFeature
+from exactcap.grasps.reference import find_grasps
 
 __all__ = [
     "Analysis",

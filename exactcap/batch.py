@@ -33,10 +33,12 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from exactcap.analysis import analyse
 from exactcap.errors import ExactcapError, InputError
-from exactcap.io import analysis_document, parse_json, polygon_from_document
-from exactcap.limits import DEFAULT_LIMITS, Limits
+from exactcap.grasps.analysis import analyse
+from exactcap.inputs.exact_json import parse_json
+from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
+from exactcap.inputs.polygon_files import polygon_from_document
+from exactcap.reports.grasps import analysis_document
 
 __all__ = ["BatchOptions", "Item", "Summary", "analyse_item", "iter_items", "run_batch"]
 
@@ -129,8 +131,8 @@ def analyse_item(item: Item, options: BatchOptions) -> dict[str, Any]:
             limits=options.limits,
         )
         if options.radius > 0:
-            from exactcap.disc_grasps import analyse_disc
-            from exactcap.disc_report import disc_document
+            from exactcap.discs.grasps import analyse_disc
+            from exactcap.reports.discs import disc_document
 
             discs = analyse_disc(
                 polygon, options.radius, include_stretching=options.stretching != "none"

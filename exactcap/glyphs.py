@@ -31,9 +31,9 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
+from exactcap.arithmetic.rationals import format_rational
 from exactcap.errors import InputError, PolygonError
-from exactcap.polygon import Polygon
-from exactcap.rationals import format_rational
+from exactcap.geometry.polygon import Polygon
 
 __all__ = [
     "GALLERY",

@@ -24,12 +24,12 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any, Literal
 
+from exactcap.arithmetic.radicals import nearest_float
+from exactcap.arithmetic.rationals import parse_rational_text, to_rational
 from exactcap.errors import NumberError, PolygonError
-from exactcap.grasps import Grasp
-from exactcap.plotting import GraspDrawing
-from exactcap.polygon import Point, Polygon
-from exactcap.radicals import nearest_float
-from exactcap.rationals import parse_rational_text, to_rational
+from exactcap.geometry.polygon import Point, Polygon
+from exactcap.grasps.model import Grasp
+from exactcap.plotting.grasps import GraspDrawing
 
 if TYPE_CHECKING:
     import numpy as np

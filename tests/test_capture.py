@@ -23,7 +23,8 @@ from hypothesis import strategies as st
 
 from exactcap import GraspKind, Polygon, analyse
 from exactcap.analysis import Analysis
-from exactcap.capture import (
+from exactcap.cages.analysis import global_results
+from exactcap.cages.capture import (
     FreeSpaceCover,
     GlobalOpenings,
     GraspSink,
@@ -31,13 +32,12 @@ from exactcap.capture import (
     grasp_sinks,
     ranked_sinks,
 )
+from exactcap.cages.contact_space import contact_openings
+from exactcap.cages.free_space import Triangulation, triangulate_free_space
+from exactcap.cages.merge_tree import exact_order, sweep_merges
+from exactcap.cages.release import StretchingSink, VertexPairCover, release_openings
 from exactcap.cli import main
-from exactcap.contact_space import contact_openings
 from exactcap.errors import InvariantError
-from exactcap.free_space import Triangulation, triangulate_free_space
-from exactcap.global_analysis import global_results
-from exactcap.merge_tree import exact_order, sweep_merges
-from exactcap.release import StretchingSink, VertexPairCover, release_openings
 from tests.helpers import NOTCHED_RECTANGLE, as_fractions, point_location
 from tests.test_metamorphic import Similarity, polygons, similarities
 
@@ -420,7 +420,7 @@ def test_a_grasp_that_is_not_a_minimum_is_caught() -> None:
     analysis = analyse(Polygon(NOTCHED_RECTANGLE))
     ring = analysis.polygon.ring
     (sink,) = grasp_sinks(ring, [0], [2], [7])
-    from exactcap.capture import sweep_free_space
+    from exactcap.cages.capture import sweep_free_space
 
     with pytest.raises(InvariantError, match="not the grasp's squared distance"):
         sweep_free_space(ring, [replace(sink, squared=(17, 1))])

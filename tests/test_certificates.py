@@ -16,16 +16,17 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from exactcap import Polygon, analyse
-from exactcap.certificates import certify, parse_claims
+from exactcap.certificates.certify import certify, parse_claims
 from exactcap.cli import main
 from exactcap.errors import InputError
-from exactcap.io import load_polygon, parse_json
+from exactcap.inputs.exact_json import parse_json
+from exactcap.inputs.polygon_files import load_polygon
 from exactcap.strategies import notched_rectangles, simple_polygons, star_polygons
 from exactcap.verify import VerificationError, verify
 
 ROOT = Path(__file__).parent.parent
 EXAMPLES = ["notched-rectangle", "lambda-notch", "t-shape"]
-SCHEMAS = ROOT / "exactcap" / "schemas"
+SCHEMAS = ROOT / "exactcap" / "certificates" / "schemas"
 
 
 def certificate_of(name: str) -> dict[str, Any]:
@@ -201,7 +202,7 @@ def test_verify_names_the_changed_witness() -> None:
 
 
 def test_verifier_is_independent() -> None:
-    source = (ROOT / "exactcap" / "verify.py").read_text()
+    source = (ROOT / "exactcap" / "certificates" / "verify.py").read_text()
     imported = set()
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Import):

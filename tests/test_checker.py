@@ -10,9 +10,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon
-from exactcap.check_report import check_document, render_check
-from exactcap.checker import check
 from exactcap.cli import main
+from exactcap.reports.check import check_document, render_check
+from exactcap.robustness.checker import check
 from exactcap.strategies import (
     near_degenerate_polygons,
     notched_rectangles,

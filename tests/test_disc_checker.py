@@ -13,11 +13,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon
-from exactcap.bounded_floats import BoundedFloat, FloatContext
+from exactcap.arithmetic.bounded_floats import BoundedFloat, FloatContext
 from exactcap.cli import main
-from exactcap.disc_checker import check_disc
-from exactcap.disc_grasps import analyse_disc
-from exactcap.io import load_polygon
+from exactcap.discs.grasps import analyse_disc
+from exactcap.inputs.polygon_files import load_polygon
+from exactcap.robustness.disc_checker import check_disc
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 # Large coprime-ish integers: no parallel edges, right angles or other exact coincidences.

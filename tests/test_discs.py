@@ -14,15 +14,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon, analyse
+from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
 from exactcap.cli import main
-from exactcap.disc_checker import check_disc
-from exactcap.disc_grasps import DiscAnalysis, analyse_disc
-from exactcap.disc_report import disc_document
+from exactcap.discs.grasps import DiscAnalysis, analyse_disc
+from exactcap.discs.grown import grow
 from exactcap.errors import PolygonError
-from exactcap.grown import grow
-from exactcap.io import dumps, load_polygon
+from exactcap.inputs.polygon_files import load_polygon
+from exactcap.reports.discs import disc_document
+from exactcap.reports.formatting import dumps
+from exactcap.robustness.disc_checker import check_disc
 from exactcap.strategies import simple_polygons, star_polygons
-from exactcap.surds import SqrtTower, Surd, SurdPoint
 from tests.helpers import NOTCHED_RECTANGLE, feature_tuple
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"

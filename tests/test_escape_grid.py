@@ -16,8 +16,8 @@ from fractions import Fraction
 import pytest
 
 from exactcap import GraspKind, GraspType, Polygon, analyse
-from exactcap.capture import global_openings
-from exactcap.global_analysis import global_results
+from exactcap.cages.analysis import global_results
+from exactcap.cages.capture import global_openings
 from tests.escape_grid import EscapeGrid
 from tests.helpers import NOTCHED_RECTANGLE, as_fractions
 from tests.test_capture import DOVETAIL, FORK, OVERHANG_NOTCH

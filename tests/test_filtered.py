@@ -8,9 +8,9 @@ from hypothesis import strategies as st
 from benchmarks.polygons import comb_polygon
 from exactcap import Polygon, analyse
 from exactcap.analysis import iter_tables
-from exactcap.engine import FilterStats
-from exactcap.grasps import find_grasps
-from exactcap.ranking import sort_grasps
+from exactcap.grasps.policies import FilterStats
+from exactcap.grasps.ranking import sort_grasps
+from exactcap.grasps.reference import find_grasps
 from exactcap.strategies import (
     near_degenerate_polygons,
     notched_rectangles,
@@ -60,7 +60,7 @@ def test_combs_rank_exact_ties_like_the_unfiltered_path() -> None:
 def test_uniform_clusters_are_exactly_the_clusters_of_one_exact_pair() -> None:
     import numpy as np
 
-    from exactcap.analysis import _uniform_clusters
+    from exactcap.grasps.ranking import _uniform_clusters
 
     table = analyse(Polygon(comb_polygon(40))).table
     ranked = np.flatnonzero(table.witness >= 0)
@@ -107,7 +107,7 @@ def test_type_restriction_and_streaming() -> None:
 
 
 def test_candidate_entry_matches_the_plan() -> None:
-    from exactcap.intervals import candidate_entry, candidate_plan
+    from exactcap.grasps.intervals import candidate_entry, candidate_plan
 
     for shape, count in (("vertex-vertex", 8), ("vertex-edge", 6)):
         for m, other in ((3, 7), (0, 9), (9, 4)):
@@ -121,8 +121,8 @@ def test_candidate_entry_matches_the_plan() -> None:
 def test_cone_range_query_keeps_every_candidate_that_can_pass(vertices) -> None:
     # Edges the angular query leaves out must fail the exact cone test; edges it keeps are
     # a superset of those that pass.
-    from exactcap.engine import EdgeDirections
-    from exactcap.predicates import strictly_inside_cone
+    from exactcap.geometry.predicates import strictly_inside_cone
+    from exactcap.grasps.enumeration import EdgeDirections
 
     ring = Polygon(vertices).ring
     directions = EdgeDirections(ring)

@@ -9,8 +9,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactcap.float_kernel import Form, evaluated_exactly, static_bound, value
-from exactcap.radicals import nearest_float
+from exactcap.arithmetic.radicals import nearest_float
+from exactcap.geometry.float_kernel import Form, evaluated_exactly, static_bound, value
 
 
 def exact_inputs() -> st.SearchStrategy[Fraction]:

@@ -10,7 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon, analyse
-from exactcap.decisions import (
+from exactcap.geometry.float_kernel import value_of
+from exactcap.grasps.decisions import (
     EDGE_EDGE_REQUIREMENTS,
     VERTEX_EDGE_REQUIREMENTS,
     VERTEX_VERTEX_REQUIREMENTS,
@@ -19,8 +20,7 @@ from exactcap.decisions import (
     vertex_edge_decisions,
     vertex_vertex_decisions,
 )
-from exactcap.float_kernel import value_of
-from exactcap.float_twin import float_analyse, float_ring
+from exactcap.robustness.float_twin import float_analyse, float_ring
 from exactcap.strategies import (
     notched_rectangles,
     simple_polygons,

@@ -31,7 +31,7 @@ from exactcap.glyphs import (
     outline_polygon,
     write_gallery,
 )
-from exactcap.io import load_polygon
+from exactcap.inputs.polygon_files import load_polygon
 
 EXAMPLES = Path(__file__).parent.parent / "examples" / "glyphs"
 Point = tuple[Fraction, Fraction]

@@ -5,7 +5,11 @@ from __future__ import annotations
 from fractions import Fraction
 
 from exactcap import Polygon, analyse
-from exactcap.equilibrium import GraspKind, vertex_edge_equilibrium, vertex_vertex_equilibrium
+from exactcap.grasps.equilibrium import (
+    GraspKind,
+    vertex_edge_equilibrium,
+    vertex_vertex_equilibrium,
+)
 from tests.helpers import NOTCHED_RECTANGLE, canonical_grasp
 
 LAMBDA_NOTCH = [[0, 0], [4, 0], [5, 1], [6, 0], [10, 0], [10, 6], [0, 6]]

@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 from exactcap.batch import BatchOptions, Item, analyse_item
 from exactcap.cli import main
 from exactcap.errors import InputError
-from exactcap.io import load_polygon, parse_json, polygon_from_document
-from exactcap.limits import Limits
+from exactcap.inputs.exact_json import parse_json
+from exactcap.inputs.limits import Limits
+from exactcap.inputs.polygon_files import load_polygon, polygon_from_document
 
 
 def primes(count: int) -> list[int]:

@@ -11,6 +11,7 @@ from shapely.geometry import MultiPolygon, Point
 from shapely.geometry import Polygon as ShapelyPolygon
 
 from exactcap import Polygon, analyse
+from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.errors import NumberError, PolygonError
 from exactcap.interop import (
     grasp_geometries,
@@ -18,7 +19,6 @@ from exactcap.interop import (
     polygon_from_shapely,
     polygon_to_shapely,
 )
-from exactcap.radicals import nearest_float_sqrt
 from tests.helpers import NOTCHED_RECTANGLE
 
 TENTHS = [(0.0, 0.0), (1.1, 0.0), (1.1, 0.7), (0.0, 0.7)]

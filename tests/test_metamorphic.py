@@ -17,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon, analyse
-from exactcap.radicals import compare_sqrt_differences
+from exactcap.arithmetic.radicals import compare_sqrt_differences
 from exactcap.strategies import notched_rectangles, simple_polygons, star_polygons
 from tests.helpers import NOTCHED_RECTANGLE, as_fractions, canonical_grasp
 

@@ -21,12 +21,12 @@ import pytest
 from PIL import Image as PIL_Image
 
 from exactcap import Polygon, analyse
-from exactcap.checker import check
+from exactcap.arithmetic.radicals import nearest_float, nearest_float_sqrt
 from exactcap.cli import main
-from exactcap.grasps import GraspType
-from exactcap.io import load_polygon
+from exactcap.grasps.model import GraspType
+from exactcap.inputs.polygon_files import load_polygon
 from exactcap.plotting import TYPE_COLOURS, GraspDrawing, gallery, plot_analysis, plot_check
-from exactcap.radicals import nearest_float, nearest_float_sqrt
+from exactcap.robustness.checker import check
 from tests.helpers import NOTCHED_RECTANGLE
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
@@ -207,8 +207,8 @@ def test_plot_rejects_nonsense_sizes() -> None:
 
 
 def test_disc_picture_shows_the_discs_and_the_grown_boundary(tmp_path: Path) -> None:
-    from exactcap.disc_grasps import analyse_disc
-    from exactcap.disc_plotting import plot_disc_analysis
+    from exactcap.discs.grasps import analyse_disc
+    from exactcap.plotting.discs import plot_disc_analysis
 
     analysis = analyse_disc(load_polygon(EXAMPLES / "notched-rectangle.json"), 2)
     figure = plot_disc_analysis(analysis, None, top=1, size=(800, 600), dpi=100)

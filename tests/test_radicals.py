@@ -10,7 +10,7 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from exactcap.radicals import (
+from exactcap.arithmetic.radicals import (
     compare_sqrt_differences,
     is_rational_square,
     nearest_float_sqrt,

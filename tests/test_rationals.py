@@ -12,7 +12,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from exactcap import NumberError, from_float, to_rational
-from exactcap.rationals import MAX_DIGITS, MAX_EXPONENT, format_rational, parse_rational_text
+from exactcap.arithmetic.rationals import (
+    MAX_DIGITS,
+    MAX_EXPONENT,
+    format_rational,
+    parse_rational_text,
+)
 
 
 @pytest.mark.parametrize(

@@ -9,8 +9,9 @@ from hypothesis import HealthCheck, given, settings
 
 from exactcap import Polygon, analyse
 from exactcap import strategies as strats
-from exactcap.explain import explain
-from exactcap.grasps import EdgeFeature, GraspKind, VertexFeature
+from exactcap.grasps.equilibrium import GraspKind
+from exactcap.grasps.explain import explain
+from exactcap.grasps.model import EdgeFeature, VertexFeature
 
 relaxed = settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
 

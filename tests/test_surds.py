@@ -10,7 +10,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactcap.surds import SqrtTower, Surd
+from exactcap.arithmetic.surds import SqrtTower, Surd
 
 N = 10**12
 

@@ -7,7 +7,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from exactcap import Polygon, PolygonError
-from exactcap.validation import (
+from exactcap.geometry.validation import (
     IntersectionKind,
     all_collinear,
     degenerate_corners,

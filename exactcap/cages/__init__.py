@@ -1,0 +1,9 @@
+"""Layer 4, the whole polygon: capture, convergence and release openings (``--global``).
+
+- :mod:`~exactcap.cages.free_space`: the boxed free space cut into triangles.
+- :mod:`~exactcap.cages.merge_tree`: an exact sublevel/superlevel merge sweep.
+- :mod:`~exactcap.cages.capture`: capture and convergence openings of squeezing grasps.
+- :mod:`~exactcap.cages.release`: release openings of stretching grasps.
+- :mod:`~exactcap.cages.contact_space`: the contact-only search, for comparison.
+- :mod:`~exactcap.cages.analysis`: all of them for one point-finger analysis.
+"""

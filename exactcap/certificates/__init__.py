@@ -1,0 +1,8 @@
+"""Layer 4, certificates for safety reviews.
+
+- :mod:`~exactcap.certificates.certify`: claimed grasps checked exactly, with every witness.
+- :mod:`~exactcap.certificates.verify`: the independent verifier, ONE module that imports
+  only the standard library, so that a reviewer can read all of it (``python -m
+  exactcap.verify``).
+- ``schemas/``: JSON Schemas of the grasp list and of the certificate.
+"""

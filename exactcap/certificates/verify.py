@@ -1,0 +1,400 @@
+"""Independent re-verification of an exactcap grasp certificate. Standard library only.
+
+This module imports nothing from exactcap on purpose: a reviewer can read all of it and
+trust a certificate without trusting the tool that wrote it. It recomputes everything
+from the exact polygon recorded in the certificate: that the polygon is simple, its
+orientation, and for every claim each witness (the expressions are defined in the
+certificate's documentation, ``exactcap/certificates/certify.py``), which tests a claim of each
+type needs, the capturing interval of paper IV-B and the claim's verdict. Any recorded
+number, index or verdict that differs from the recomputation is reported by name.
+
+Usage: ``python -m exactcap.verify CERT.json`` (or ``exactcap verify CERT.json``); exit
+status 0 when the certificate verifies, 1 when it does not, 2 when it cannot be read.
+Cost: O(n^2) for the simplicity check of an n-gon, O(n) per claim.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+FORMAT = 1
+Point = tuple[Fraction, Fraction]
+Feature = tuple[str, int]
+
+
+class VerificationError(Exception):
+    """The certificate does not verify; the message says where."""
+
+
+def q(text: object) -> Fraction:
+    """An exact number recorded as a string (integer or p/q)."""
+    if not isinstance(text, str):
+        raise VerificationError(f"expected an exact number as a string, got {text!r}")
+    try:
+        return Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise VerificationError(f"{text!r} is not an exact number") from None
+
+
+def text(value: Fraction) -> str:
+    return (
+        str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
+    )
+
+
+def cross(p: Point, r: Point) -> Fraction:
+    return p[0] * r[1] - p[1] * r[0]
+
+
+def dot(p: Point, r: Point) -> Fraction:
+    return p[0] * r[0] + p[1] * r[1]
+
+
+class Polygon:
+    """The recorded polygon, re-validated: simple, no straight or repeated vertex."""
+
+    def __init__(self, vertices: list[list[str]]) -> None:
+        self.v = [(q(x), q(y)) for x, y in vertices]
+        n = self.n = len(self.v)
+        if n < 3 or len(set(self.v)) != n:
+            raise VerificationError("polygon: fewer than 3 vertices or a repeated vertex")
+        area = sum(cross(self.v[i], self.v[(i + 1) % n]) for i in range(n))
+        self.s = 1 if area > 0 else -1
+        for i in range(n):
+            if cross(self.d(i - 1), self.d(i)) == 0:
+                raise VerificationError(f"polygon: vertex {i} is straight or a spike")
+        for a in range(n):
+            for b in range(a + 2, n):
+                if (b + 1) % n != a and self._meet(a, b):
+                    raise VerificationError(f"polygon: edges {a} and {b} meet")
+
+    def _meet(self, a: int, b: int) -> bool:
+        p, r = self.v[a], self.v[(a + 1) % self.n]
+        s, t = self.v[b], self.v[(b + 1) % self.n]
+
+        def side(o: Point, x: Point, y: Point) -> int:
+            value = cross((x[0] - o[0], x[1] - o[1]), (y[0] - o[0], y[1] - o[1]))
+            return (value > 0) - (value < 0)
+
+        def within(o: Point, x: Point, y: Point) -> bool:
+            in_x = min(o[0], x[0]) <= y[0] <= max(o[0], x[0])
+            return in_x and min(o[1], x[1]) <= y[1] <= max(o[1], x[1])
+
+        d1, d2, d3, d4 = side(p, r, s), side(p, r, t), side(s, t, p), side(s, t, r)
+        if d1 * d2 < 0 and d3 * d4 < 0:
+            return True
+        return any(
+            d == 0 and within(o, x, y)
+            for d, o, x, y in ((d1, p, r, s), (d2, p, r, t), (d3, s, t, p), (d4, s, t, r))
+        )
+
+    def d(self, j: int) -> Point:
+        a, b = self.v[j % self.n], self.v[(j + 1) % self.n]
+        return (b[0] - a[0], b[1] - a[1])
+
+    def nu(self, j: int) -> Point:
+        dx, dy = self.d(j)
+        return (-self.s * dy, self.s * dx)
+
+    def sub(self, i: int, k: int) -> Point:
+        return (self.v[i][0] - self.v[k][0], self.v[i][1] - self.v[k][1])
+
+    def turn(self, i: int) -> Fraction:
+        return cross(self.d(i - 1), self.d(i))
+
+    def concave(self, i: int) -> bool:
+        return self.s * self.turn(i) < 0
+
+    def cone(self, i: int, w: Point) -> dict[str, Any]:
+        a, b = self.nu(i - 1), self.nu(i)
+        c, x1, x2 = cross(a, b), cross(w, b), cross(a, w)
+        inside = x1 * c > 0 and x2 * c > 0
+        return {"vertex": i, "c": text(c), "x1": text(x1), "x2": text(x2), "inside": inside}
+
+    def ray2(self, p: int, apex: int, through: int) -> Fraction:
+        w, u = self.sub(p, apex), self.sub(through, apex)
+        return dot(w, w) if dot(w, u) <= 0 else cross(u, w) ** 2 / dot(u, u)
+
+    def line2(self, p: int, j: int) -> Fraction:
+        d = self.d(j)
+        return cross(d, self.sub(p, j)) ** 2 / dot(d, d)
+
+
+def expect(where: str, recorded: object, computed: object) -> None:
+    """Raise, naming the first differing field (descending into dicts and lists)."""
+    if isinstance(recorded, dict) and isinstance(computed, dict):
+        for key in sorted(set(recorded) | set(computed), key=str):
+            expect(f"{where}.{key}", recorded.get(key, "<missing>"), computed.get(key, "<missing>"))
+    elif (
+        isinstance(recorded, list) and isinstance(computed, list) and len(recorded) == len(computed)
+    ):
+        for index, (left, right) in enumerate(zip(recorded, computed, strict=True)):
+            expect(f"{where}[{index}]", left, right)
+    elif recorded != computed or type(recorded) is not type(computed):
+        raise VerificationError(f"{where}: recorded {recorded!r}, recomputed {computed!r}")
+
+
+def check_tests(
+    poly: Polygon, claim: dict[str, Any], features: Sequence[Feature], kind: str
+) -> tuple[bool, int, dict[str, Any]]:
+    """Recompute the tests of the claim's features; returns (equilibrium, type, tests)."""
+    squeezing = kind == "squeezing"
+    names = sorted(f[0] for f in features)
+    tests: dict[str, Any]
+    if names == ["vertex", "vertex"]:
+        m, k = features[0][1], features[1][1]
+        w = poly.sub(k, m)
+        minus = (-w[0], -w[1])
+        at_m, at_k = (w, minus) if squeezing else (minus, w)
+        tests = {"cone_first": poly.cone(m, at_m), "cone_second": poly.cone(k, at_k)}
+        equilibrium = m != k and tests["cone_first"]["inside"] and tests["cone_second"]["inside"]
+        concave = [poly.concave(m), poly.concave(k)]
+        return equilibrium, 1 if all(concave) else (5 if any(concave) else 6), tests
+    if names == ["edge", "vertex"]:
+        (_, m), (_, j) = features
+        if j in (m, (m - 1) % poly.n):
+            raise VerificationError(f"claim {claim['index']}: edge {j} is incident to vertex {m}")
+        d = poly.d(j)
+        t, length2, side = dot(poly.sub(m, j), d), dot(d, d), poly.s * cross(d, poly.sub(m, j))
+        nu = poly.nu(j)
+        cone = poly.cone(m, (-nu[0], -nu[1]))
+        tests = {"t": text(t), "L": text(length2), "side": text(side), "cone": cone}
+        equilibrium = (
+            0 < t < length2 and tests["cone"]["inside"] and (side > 0 if squeezing else side < 0)
+        )
+        return equilibrium, 2 if poly.concave(m) else 4, tests
+    (_, a), (_, b) = features
+    da, db = poly.d(a), poly.d(b)
+    t1, t2, length2 = dot(poly.sub(b, a), da), dot(poly.sub((b + 1) % poly.n, a), da), dot(da, da)
+    side = poly.s * cross(da, poly.sub(b, a))
+    tests = {"cross": text(cross(da, db)), "dot": text(dot(da, db)), "t1": text(t1), "t2": text(t2),
+             "L": text(length2), "side": text(side)}  # fmt: skip
+    overlap = max(Fraction(0), min(t1, t2)) < min(length2, max(t1, t2))
+    equilibrium = (a != b and cross(da, db) == 0 and dot(da, db) < 0 and overlap
+                   and (side > 0 if squeezing else side < 0))  # fmt: skip
+    return equilibrium, 3, tests
+
+
+def interval(poly: Polygon, features: Sequence[Feature], grasp_type: int) -> dict[str, Any]:
+    n = poly.n
+    candidates: list[dict[str, Any]] = []
+
+    def rays(endpoint: int, apex: int) -> None:
+        for through in ((apex - 1) % n, (apex + 1) % n):
+            d2 = poly.ray2(endpoint, apex, through)
+            candidates.append({"endpoint": endpoint, "ray": [apex, through], "d2": d2})
+
+    if grasp_type == 1:
+        (_, m), (_, k) = features
+        for endpoint in ((k - 1) % n, (k + 1) % n):
+            rays(endpoint, m)
+        for endpoint in ((m - 1) % n, (m + 1) % n):
+            rays(endpoint, k)
+        lo2 = dot(poly.sub(k, m), poly.sub(k, m))
+    else:
+        (_, m), (_, j) = features
+        for endpoint in (j, (j + 1) % n):
+            rays(endpoint, m)
+        for neighbour in ((m - 1) % n, (m + 1) % n):
+            candidates.append({"endpoint": neighbour, "line": j, "d2": poly.line2(neighbour, j)})
+        lo2 = poly.line2(m, j)
+    hi2 = min(c["d2"] for c in candidates)
+    return {
+        "lo2": text(lo2),
+        "hi2": text(hi2),
+        "attained_by": next(i for i, c in enumerate(candidates) if c["d2"] == hi2),
+        "candidates": [{**c, "d2": text(c["d2"])} for c in candidates],
+    }
+
+
+def segment2(point: Point, a: Point, b: Point) -> Fraction:
+    u, w = (b[0] - a[0], b[1] - a[1]), (point[0] - a[0], point[1] - a[1])
+    t = min(Fraction(1), max(Fraction(0), dot(w, u) / dot(u, u)))
+    return (a[0] + t * u[0] - point[0]) ** 2 + (a[1] + t * u[1] - point[1]) ** 2
+
+
+def check_matches(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> list[Feature]:
+    """Each recorded finger match: within tolerance, and the policy's choice (vertex first)."""
+    features: list[Feature] = []
+    for number, match in enumerate(claim["matches"]):
+        finger = (q(match["finger"][0]), q(match["finger"][1]))
+        to_vertex = [(x - finger[0]) ** 2 + (y - finger[1]) ** 2 for x, y in poly.v]
+        to_edge = [segment2(finger, poly.v[j], poly.v[(j + 1) % poly.n]) for j in range(poly.n)]
+        near_v = [i for i, d2 in enumerate(to_vertex) if d2 <= tol2]
+        near_e = [j for j, d2 in enumerate(to_edge) if d2 <= tol2]
+        expected: tuple[str, int, Fraction] | None = None
+        if len(near_v) == 1:
+            expected = ("vertex", near_v[0], to_vertex[near_v[0]])
+        elif not near_v and len(near_e) == 1:
+            expected = ("edge", near_e[0], to_edge[near_e[0]])
+        where = f"claim {claim['index']}: finger {number}"
+        recorded = next(((k, match[k]) for k in ("vertex", "edge") if k in match), None)
+        if expected is None:
+            expect(f"{where} match", recorded, None)
+            continue
+        expect(f"{where} match", recorded, expected[:2])
+        expect(f"{where} distance^2", match.get("d2"), text(expected[2]))
+        features.append(expected[:2])
+    return features
+
+
+def at_foot(poly: Polygon, claim: dict[str, Any], features: list[Feature], tol2: Fraction) -> bool:
+    """A finger matched to the edge of a vertex-edge claim must be within tol of the foot."""
+    m = next(i for k, i in features if k == "vertex")
+    j = next(i for k, i in features if k == "edge")
+    d = poly.d(j)
+    t = dot(poly.sub(m, j), d) / dot(d, d)
+    foot = (poly.v[j][0] + t * d[0], poly.v[j][1] + t * d[1])
+    for match in claim["matches"]:
+        if "edge" in match:
+            finger = (q(match["finger"][0]), q(match["finger"][1]))
+            if (finger[0] - foot[0]) ** 2 + (finger[1] - foot[1]) ** 2 > tol2:
+                return False
+    return True
+
+
+def check_claim(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> None:
+    """Recompute one claim; raise VerificationError naming the first difference."""
+    where = f"claim {claim['index']}"
+    failures: list[str] = []
+    features: list[Feature] | None = None
+    if "matches" in claim:
+        matched = check_matches(poly, claim, tol2)
+        features = matched if len(matched) == 2 else None
+        if features is None:
+            failures.append("unmatched finger")
+    if "features" in claim:
+        recorded = [next(iter(f.items())) for f in claim["features"]]
+        if features is not None and sorted(features) != sorted(recorded):
+            raise VerificationError(
+                f"{where}: features {recorded} differ from the matched {features}"
+            )
+        features = recorded
+    if features is not None:
+        for kind, index in features:
+            if kind not in ("vertex", "edge") or not (
+                isinstance(index, int) and 0 <= index < poly.n
+            ):
+                raise VerificationError(f"{where}: bad feature {kind} {index!r}")
+        kind = claim["kind"]
+        if kind not in ("squeezing", "stretching"):
+            raise VerificationError(f"{where}: bad kind {kind!r}")
+        equilibrium, grasp_type, tests = check_tests(poly, claim, features, kind)
+        witnesses = claim["witnesses"]
+        turns = [
+            {"vertex": i, "turn": text(poly.turn(i)), "concave": poly.concave(i)}
+            for k, i in features
+            if k == "vertex"
+        ]
+        expect(f"{where} turns", witnesses["turns"], turns)
+        expect(f"{where} tests", witnesses["tests"], tests)
+        expect(f"{where} type", witnesses["type"], grasp_type)
+        if not equilibrium:
+            failures.append("not an equilibrium")
+        elif grasp_type != claim["claimed_type"]:
+            failures.append("wrong type")
+        immobilizing = grasp_type in (1, 2) if kind == "squeezing" else grasp_type == 1
+        if equilibrium and not immobilizing:
+            failures.append("does not immobilize")
+        if "matches" in claim and grasp_type in (2, 4) and not at_foot(poly, claim, features, tol2):
+            failures.append("edge finger away from the foot")
+        if equilibrium and kind == "squeezing" and grasp_type in (1, 2):
+            expect(
+                f"{where} interval", witnesses.get("interval"), interval(poly, features, grasp_type)
+            )
+            if "opening" in witnesses:
+                lo, hi = q(witnesses["opening"][0]), q(witnesses["opening"][1])
+                lo2, hi2 = q(witnesses["interval"]["lo2"]), q(witnesses["interval"]["hi2"])
+                if not (0 <= lo <= hi and lo * lo >= lo2 and hi * hi <= hi2):
+                    failures.append("opening outside the interval")
+        elif "interval" in witnesses:
+            raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
+    expect(
+        f"{where} verdict", claim["verdict"], "fails" if failures or claim["reasons"] else "holds"
+    )
+    if failures and not claim["reasons"]:
+        raise VerificationError(f"{where}: fails ({failures[0]}) but records no reason")
+
+
+def verify(certificate: dict[str, Any], *, check_hash: bool = True) -> str:
+    """Verify a parsed certificate: a one-line summary, or :class:`VerificationError`.
+
+    ``check_hash=False`` skips the final integrity hash, so that only the recomputation
+    can reject (the tests use it to show every witness is checked on its own).
+    """
+    try:
+        return _verify(certificate, check_hash)
+    except VerificationError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError, StopIteration) as error:
+        why = f"{type(error).__name__}: {error}"
+        raise VerificationError(f"malformed certificate ({why})") from None
+
+
+def _verify(certificate: dict[str, Any], check_hash: bool) -> str:
+    if not isinstance(certificate, dict):
+        raise VerificationError("a certificate is a JSON object")
+    kind = certificate.get("certificate")
+    if kind != "exactcap grasp certificate" or certificate.get("format") != FORMAT:
+        raise VerificationError("not an exactcap grasp certificate of format 1")
+    body = {k: v for k, v in certificate.items() if k != "certificate_sha256"}
+    recorded_polygon = certificate["polygon"]
+    poly = Polygon(recorded_polygon["vertices"])
+    canonical = json.dumps(recorded_polygon["vertices"], separators=(",", ":"))
+    digest = hashlib.sha256(canonical.encode()).hexdigest()
+    expect("polygon canonical_sha256", recorded_polygon["canonical_sha256"], digest)
+    orientation = "counterclockwise" if poly.s > 0 else "clockwise"
+    expect("polygon orientation", recorded_polygon["orientation"], orientation)
+    tolerance = certificate["tolerance"]
+    if tolerance["given"] is None:  # the default: 1e-9 times the bounding-box diagonal
+        xs, ys = [x for x, _ in poly.v], [y for _, y in poly.v]
+        expected = Fraction(1, 10**18) * ((max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2)
+    else:
+        expected = q(tolerance["given"]) ** 2
+    expect("tolerance squared", tolerance["squared"], text(expected))
+    tol2 = expected
+    for position, claim in enumerate(certificate["claims"]):
+        expect(f"claim {position} index", claim["index"], position)
+        check_claim(poly, claim, tol2)
+    verdicts = [c["verdict"] for c in certificate["claims"]]
+    summary = {
+        "claims": len(verdicts),
+        "hold": verdicts.count("holds"),
+        "fail": verdicts.count("fails"),
+    }
+    expect("summary", certificate["summary"], summary)
+    if check_hash:
+        canonical_body = json.dumps(body, sort_keys=True, separators=(",", ":"))
+        digest = hashlib.sha256(canonical_body.encode()).hexdigest()
+        where = "certificate_sha256 (some field was changed)"
+        expect(where, certificate.get("certificate_sha256"), digest)
+    counts = f"{summary['claims']} claims, {summary['hold']} hold, {summary['fail']} fail"
+    return f"certificate verified: {counts}"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = sys.argv[1:] if argv is None else list(argv)
+    if len(args) != 1:
+        print("usage: python -m exactcap.verify CERT.json", file=sys.stderr)
+        return 2
+    try:
+        with open(args[0], "rb") as handle:
+            certificate = json.loads(handle.read().decode("utf-8"))
+    except (OSError, ValueError) as error:
+        print(f"exactcap verify: error: {args[0]}: cannot read: {error}", file=sys.stderr)
+        return 2
+    try:
+        print(verify(certificate))
+    except VerificationError as error:
+        print(f"exactcap verify: REJECTED: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

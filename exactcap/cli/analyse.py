@@ -1,0 +1,128 @@
+"""``exactcap analyse``: every equilibrium grasp of a polygon, ranked, in text or JSON.
+
+Point fingers by default (the exact core, or ``--engine float`` for the float twin),
+disc fingers with ``--radius``, and the whole-polygon openings with ``--global``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from fractions import Fraction
+
+from exactcap.cli.common import EXIT_OK, Commands, radius_option
+from exactcap.errors import InputError
+from exactcap.geometry.polygon import Polygon
+from exactcap.grasps.analysis import analyse
+from exactcap.inputs.polygon_files import load_polygon
+from exactcap.reports.formatting import dumps
+from exactcap.reports.grasps import analysis_document, render_report
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(commands: Commands) -> argparse.ArgumentParser:
+    """Add ``exactcap analyse`` and its options to the subcommands."""
+    analyse_parser = commands.add_parser(
+        "analyse",
+        aliases=["analyze"],
+        help="find every equilibrium grasp and rank the immobilizing ones",
+        description=(
+            "Find every strict equilibrium grasp of a polygon for point fingers, classify it "
+            "(types 1-6), and rank the immobilizing squeezing grasps by the width of their "
+            "capturing interval (Sudsang et al., Section IV-B). Everything is decided exactly."
+        ),
+    )
+    analyse_parser.add_argument("polygon", help='polygon file: {"vertices": [[x, y], ...]}')
+    analyse_parser.add_argument("--json", action="store_true", help="machine-readable output")
+    analyse_parser.add_argument(
+        "--merge-collinear",
+        action="store_true",
+        help="merge straight (collinear) vertices instead of refusing them",
+    )
+    analyse_parser.add_argument(
+        "--stretching",
+        choices=["immobilizing", "all", "none"],
+        default="immobilizing",
+        help="which stretching grasps to report (default: the immobilizing type 1)",
+    )
+    analyse_parser.add_argument(
+        "--radius",
+        default="0",
+        help=(
+            "finger radius, an exact rational such as 1/10 or 0.25 (default 0: point "
+            "fingers); r > 0 analyses type-1 and type-2 grasps on the grown boundary"
+        ),
+    )
+    analyse_parser.add_argument(
+        "--global",
+        dest="global_openings",
+        action="store_true",
+        help=(
+            "also compute, over the whole polygon, each immobilizing grasp's capture and "
+            "convergence openings (squeezing) or release opening (stretching), exactly"
+        ),
+    )
+    analyse_parser.add_argument(
+        "--engine",
+        choices=["exact", "float"],
+        default="exact",
+        help="exact (default), or the float64 twin on the nearest doubles (for comparison)",
+    )
+    return analyse_parser
+
+
+def run(arguments: argparse.Namespace) -> int:
+    """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
+    radius = radius_option(arguments.radius)
+    if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
+        raise InputError("--global is for point fingers (--radius 0) and the exact engine")
+    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    if radius > 0:
+        return _run_disc(polygon, radius, arguments)
+    if arguments.engine == "float":
+        return _run_float(polygon, arguments)
+    analysis = analyse(polygon, include_stretching=arguments.stretching)
+    results = None
+    if arguments.global_openings:
+        from exactcap.cages.analysis import global_results
+
+        results = global_results(analysis)
+    if arguments.json:
+        sys.stdout.write(dumps(analysis_document(analysis, results)))
+    else:
+        sys.stdout.write(render_report(analysis, results))
+    return EXIT_OK
+
+
+def _run_disc(polygon: Polygon, radius: Fraction, arguments: argparse.Namespace) -> int:
+    from exactcap.discs.grasps import analyse_disc
+    from exactcap.reports.discs import disc_document, render_disc_report
+
+    if arguments.engine == "float":
+        raise InputError(
+            "--engine float has no disc fingers yet: use --radius 0 or the exact engine"
+        )
+    analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
+    if arguments.json:
+        sys.stdout.write(dumps(disc_document(analysis)))
+    else:
+        sys.stdout.write(render_disc_report(analysis))
+    return EXIT_OK
+
+
+def _run_float(polygon: Polygon, arguments: argparse.Namespace) -> int:
+    from exactcap.arithmetic.radicals import nearest_float
+    from exactcap.reports.twin import float_analysis_document, render_float_report
+    from exactcap.robustness.float_twin import float_analyse
+
+    kept = sorted(polygon.ring.user_vertex)
+    if len(kept) != len(polygon):
+        raise InputError("--engine float does not merge collinear vertices; remove them first")
+    doubles = [(nearest_float(x), nearest_float(y)) for x, y in polygon.vertices]
+    analysis = float_analyse(doubles, include_stretching=arguments.stretching)
+    if arguments.json:
+        sys.stdout.write(dumps(float_analysis_document(analysis, polygon)))
+    else:
+        sys.stdout.write(render_float_report(analysis, polygon))
+    return EXIT_OK

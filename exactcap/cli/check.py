@@ -1,0 +1,79 @@
+"""``exactcap check``: the float twin against the exact core, every decision certified or not."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from exactcap.cli.common import Commands, radius_option
+from exactcap.errors import InputError
+from exactcap.inputs.polygon_files import load_polygon
+from exactcap.reports.formatting import dumps
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(commands: Commands) -> argparse.ArgumentParser:
+    """Add ``exactcap check`` and its options to the subcommands."""
+    check_parser = commands.add_parser(
+        "check",
+        help="compare the float twin with the exact core and certify every float decision",
+        description=(
+            "Run the exact analysis and its float64 twin (on the nearest doubles of the "
+            "coordinates) and report every disagreement, the errors of the twin's intervals "
+            "and rankings, and for each grasp whether the float answer is certified, fragile "
+            "or wrong. Exit status 0 when every float decision is certified, 1 otherwise."
+        ),
+    )
+    check_parser.add_argument("polygon", help="polygon file")
+    check_parser.add_argument("--json", action="store_true", help="machine-readable output")
+    check_parser.add_argument(
+        "--eps", type=float, default=0.0, help="the twin's tolerance for strict tests (default 0)"
+    )
+    check_parser.add_argument("--merge-collinear", action="store_true")
+    check_parser.add_argument(
+        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+    )
+    check_parser.add_argument(
+        "--max-listed", type=int, default=20, help="how many uncertified candidates to list"
+    )
+    check_parser.add_argument(
+        "--radius",
+        default="0",
+        help="finger radius (exact rational, default 0); r > 0 checks the disc-finger twin",
+    )
+    return check_parser
+
+
+def run(arguments: argparse.Namespace) -> int:
+    """Check the float twin of one polygon (point or disc fingers) against the exact core."""
+    from exactcap.reports.check import check_document, render_check
+    from exactcap.robustness.checker import check
+
+    if not (arguments.eps >= 0 and arguments.eps != float("inf")):
+        raise InputError(f"--eps must be a finite number >= 0, got {arguments.eps}")
+    radius = radius_option(arguments.radius)
+    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    if radius > 0:
+        from exactcap.reports.disc_check import disc_check_document, render_disc_check
+        from exactcap.robustness.disc_checker import check_disc
+
+        if arguments.eps:
+            raise InputError("--eps applies to point fingers only: the disc twin has no tolerance")
+        disc_report = check_disc(polygon, radius, include_stretching=arguments.stretching != "none")
+        if arguments.json:
+            sys.stdout.write(dumps(disc_check_document(disc_report)))
+        else:
+            sys.stdout.write(render_disc_check(disc_report, arguments.max_listed))
+        return disc_report.exit_code
+    report = check(
+        polygon,
+        eps=arguments.eps,
+        include_stretching=arguments.stretching,
+        max_listed=arguments.max_listed,
+    )
+    if arguments.json:
+        sys.stdout.write(dumps(check_document(report)))
+    else:
+        sys.stdout.write(render_check(report))
+    return report.exit_code

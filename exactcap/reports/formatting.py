@@ -1,0 +1,93 @@
+"""How exactcap writes what it found: exact numbers, points, features, tables, JSON.
+
+The building blocks every report shares (:mod:`exactcap.reports`): exact values as strings
+(``"26"``, ``"169/4"``), floats correctly rounded from them, features as ``{"vertex": i}``
+or ``{"edge": j}``, the polygon summary that opens every JSON document, aligned plain-text
+tables, and :func:`dumps`, the one deterministic JSON writer (two-space indent, insertion
+key order, non-finite floats as ``null``).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from exactcap.arithmetic.rationals import format_rational
+from exactcap.geometry.polygon import Point, Polygon
+from exactcap.grasps.model import EdgeFeature, Feature
+
+__all__ = [
+    "dumps",
+    "exact",
+    "feature_document",
+    "point_document",
+    "polygon_summary",
+    "short_float",
+    "text_table",
+]
+
+
+def short_float(value: float) -> str:
+    """A float as text reports print it: 10 significant digits."""
+    return f"{value:.10g}"
+
+
+def text_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
+    """Lines of an aligned plain-text table, indented by two spaces."""
+    widths = [max(len(cell) for cell in column) for column in zip(header, *rows, strict=True)]
+    return [
+        "  "
+        + "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
+        for row in (header, *rows)
+    ]
+
+
+def exact(value: Fraction) -> str:
+    """An exact rational as JSON writes it: ``"26"``, ``"169/4"``."""
+    return format_rational(value)
+
+
+def point_document(point: Point) -> list[str]:
+    """An exact point as a pair of exact strings."""
+    return [exact(point[0]), exact(point[1])]
+
+
+def feature_document(feature: Feature) -> dict[str, Any]:
+    """``{"vertex": i}`` or ``{"edge": j}`` (with ``merged_edges`` for a merged chain)."""
+    if isinstance(feature, EdgeFeature):
+        document: dict[str, Any] = {"edge": feature.index}
+        if len(feature.chain) > 1:
+            document["merged_edges"] = list(feature.chain)
+        return document
+    return {"vertex": feature.index}
+
+
+def polygon_summary(polygon: Polygon) -> dict[str, Any]:
+    """The polygon part of every JSON document: name, size, orientation, special vertices."""
+    return {
+        "name": polygon.name,
+        "vertices": len(polygon),
+        "orientation": polygon.orientation.value,
+        "reflex_vertices": list(polygon.reflex_vertices),
+        "merged_vertices": list(polygon.merged_vertices),
+    }
+
+
+def _json_safe(document: Any) -> Any:
+    """Replace non-finite floats by null, recursively: JSON has no infinities, and a value
+    too large for a double (say ``sqrt`` of a 700-digit square) has no float to show."""
+    if isinstance(document, float):
+        return document if math.isfinite(document) else None
+    if isinstance(document, dict):
+        return {key: _json_safe(value) for key, value in document.items()}
+    if isinstance(document, list):
+        return [_json_safe(value) for value in document]
+    return document
+
+
+def dumps(document: Any) -> str:
+    """Deterministic JSON text (two-space indent, insertion key order, trailing newline)."""
+    return json.dumps(_json_safe(document), indent=2, ensure_ascii=False, allow_nan=False) + "\n"

@@ -1,0 +1,180 @@
+"""Reports of a point-finger analysis: the text tables and the JSON document.
+
+Exact values are printed exactly; floats (correctly rounded from them) to 10 significant
+digits in text and in full in JSON. The order is the analysis order, so the output is
+deterministic. With the whole-polygon openings (``--global``) the tables and documents of
+:mod:`exactcap.reports.cages` join in.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from exactcap._version import __version__
+from exactcap.arithmetic.radicals import nearest_float_sqrt
+from exactcap.arithmetic.rationals import format_point, format_rational
+from exactcap.cages.analysis import GlobalResults
+from exactcap.geometry.polygon import Point
+from exactcap.grasps.analysis import Analysis
+from exactcap.grasps.intervals import CapturingInterval
+from exactcap.grasps.model import Grasp, features_label
+from exactcap.reports.cages import convergence_document, global_table, opening_document
+from exactcap.reports.formatting import (
+    exact,
+    feature_document,
+    point_document,
+    polygon_summary,
+    short_float,
+    text_table,
+)
+
+__all__ = ["analysis_document", "grasp_document", "render_report"]
+
+
+def _segment(segment: tuple[Point, Point]) -> str:
+    return f"{format_point(*segment[0])}-{format_point(*segment[1])}"
+
+
+def _where(grasp: Grasp) -> str:
+    if grasp.fingers is not None:
+        return ", ".join(format_point(*finger) for finger in grasp.fingers)
+    assert grasp.family is not None
+    return " | ".join(_segment(segment) for segment in grasp.family)
+
+
+def render_report(analysis: Analysis, global_results: GlobalResults | None = None) -> str:
+    """The text report: a header line, the ranked table, the other grasps, the counts.
+
+    With ``global_results`` a table of whole-polygon openings follows the ranked one.
+    """
+    polygon = analysis.polygon
+    reflex = ", ".join(str(i) for i in polygon.reflex_vertices) or "none"
+    lines = [
+        f"{polygon.name or 'polygon'}: {len(polygon)} vertices, {polygon.orientation.value}, "
+        f"reflex vertices: {reflex}"
+    ]
+    if polygon.merged_vertices:
+        merged = ", ".join(str(i) for i in polygon.merged_vertices)
+        lines.append(f"merged straight vertices: {merged}")
+    lines.append("")
+    ranked = analysis.ranked
+    if ranked:
+        lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
+        rows = []
+        for rank, grasp in enumerate(ranked, start=1):
+            interval = grasp.interval
+            assert interval is not None
+            rows.append(
+                [
+                    str(rank),
+                    str(int(grasp.type)),
+                    features_label(grasp.features),
+                    _where(grasp),
+                    short_float(interval.lo),
+                    short_float(interval.hi),
+                    short_float(interval.width),
+                    format_rational(interval.lo_squared),
+                    format_rational(interval.hi_squared),
+                ]
+            )
+        header = ["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"]
+        lines += text_table(header, rows)
+    else:
+        lines.append("No immobilizing squeezing grasp (type 1 or 2).")
+    if global_results is not None:
+        lines += global_table(analysis, global_results)
+    others = [grasp for grasp in analysis.grasps if grasp.interval is None]
+    if others:
+        lines += ["", "Other equilibrium grasps:"]
+        rows = [
+            [
+                str(int(grasp.type)),
+                grasp.kind.value,
+                "yes" if grasp.immobilizing else "no",
+                features_label(grasp.features),
+                _where(grasp),
+                short_float(nearest_float_sqrt(grasp.distance_squared)),
+                format_rational(grasp.distance_squared),
+            ]
+            for grasp in others
+        ]
+        header = ["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"]
+        lines += text_table(header, rows)
+    lines.append("")
+    for kind, by_type in analysis.counts().items():
+        counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
+        lines.append(f"{kind.value}: {counts}")
+    return "\n".join(lines) + "\n"
+
+
+def _interval(interval: CapturingInterval) -> dict[str, Any]:
+    witness = interval.witness
+    attained: dict[str, Any] = {"endpoint": {"vertex": witness.endpoint}}
+    if witness.ray is not None:
+        attained["ray"] = {
+            "from": {"vertex": witness.ray[0]},
+            "through": {"vertex": witness.ray[1]},
+        }
+    else:
+        attained["line"] = {"edge": witness.line}
+    attained["nearest"] = witness.nearest
+    return {
+        "lo_squared": exact(interval.lo_squared),
+        "hi_squared": exact(interval.hi_squared),
+        "lo": interval.lo,
+        "hi": interval.hi,
+        "width": interval.width,
+        "attained": attained,
+    }
+
+
+def grasp_document(grasp: Grasp) -> dict[str, Any]:
+    """One grasp as a JSON-ready dict (keys in a fixed order)."""
+    document: dict[str, Any] = {
+        "type": int(grasp.type),
+        "kind": grasp.kind.value,
+        "immobilizing": grasp.immobilizing,
+        "features": [feature_document(feature) for feature in grasp.features],
+        "fingers": None if grasp.fingers is None else [point_document(p) for p in grasp.fingers],
+    }
+    if grasp.family is not None:
+        document["family"] = [[point_document(p) for p in segment] for segment in grasp.family]
+    document["distance_squared"] = exact(grasp.distance_squared)
+    document["distance"] = nearest_float_sqrt(grasp.distance_squared)
+    if grasp.interval is not None:
+        document["interval"] = _interval(grasp.interval)
+    return document
+
+
+def analysis_document(
+    analysis: Analysis, global_results: GlobalResults | None = None
+) -> dict[str, Any]:
+    """The whole analysis as a JSON-ready dict: polygon summary, counts, grasps in order.
+
+    With ``global_results`` (``analyse --global``), ranked grasps also carry ``"capture"``
+    and ``"convergence"``, immobilizing stretching grasps ``"release"``: each an exact
+    ``"squared"`` string, its correctly rounded ``"value"`` and a ``"bottleneck"`` finger pair.
+    """
+    polygon = analysis.polygon
+    counts = analysis.counts()
+    grasps = []
+    ranked = analysis.ranked
+    for row, grasp in enumerate(analysis.grasps):
+        document = grasp_document(grasp)
+        if global_results is not None:
+            if row < len(global_results.squeezing):
+                openings = global_results.squeezing[row]
+                document["capture"] = opening_document(openings.capture)
+                document["convergence"] = convergence_document(openings, ranked)
+            if row in global_results.release:
+                document["release"] = opening_document(global_results.release[row])
+        grasps.append(document)
+    return {
+        "exactcap": __version__,
+        "polygon": polygon_summary(polygon),
+        "counts": {
+            kind.value: {str(int(t)): count for t, count in by_type.items()}
+            for kind, by_type in counts.items()
+        },
+        "grasps": grasps,
+    }
