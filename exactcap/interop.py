@@ -1,7 +1,7 @@
 """Interop: polygons from shapely and numpy, grasps back as shapely geometries.
 
 Both sources hold floats, and floats reach the exact core only through a conversion the
-caller names (the package's number policy, :mod:`exactcap.rationals`):
+caller names (the package's number policy, :mod:`exactcap.arithmetic.rationals`):
 
 * ``conversion="binary"`` takes each double's exact value (``0.1`` becomes
   ``3602879701896397/36028797018963968``): the polygon is exactly the one the float program

@@ -1,4 +1,4 @@
-"""The facts the whole-polygon sweeps (``exactcap.capture``, ``exactcap.release``) rely on.
+"""The facts the whole-polygon sweeps rely on (``exactcap.cages.capture`` and ``release``).
 
 1. *Convex pieces.* ``f(p, q) = |p - q|^2`` on R^4 has the constant Hessian
    ``[[2I, -2I], [-2I, 2I]]`` with eigenvalues ``0, 0, 4, 4``: positive semidefinite, so
@@ -13,7 +13,7 @@
 4. *Link values.* Along an edge ``a + t d`` (``0 <= t <= 1``) the squared distance to
    ``b`` is a convex quadratic in ``t``, least at ``t* = (b - a).d / |d|^2`` clamped to
    ``[0, 1]``; at an interior ``t*`` it equals ``cross(d, b - a)^2 / |d|^2``, the formula of
-   ``exactcap.constructions.squared_distance_to_segment``.
+   ``exactcap.geometry.constructions.squared_distance_to_segment``.
 
 Step 4 also gives the release sweep's link values (the least distance along an edge of a
 product polytope). The release sweep's other premise, that the vertices of a polytope in an

@@ -4,7 +4,7 @@ Claim. For vectors ``a, b`` with ``c = cross(a, b) != 0`` and any ``w``, the uni
 coefficients with ``w = alpha a + beta b`` are ``alpha = cross(w, b) / c`` and
 ``beta = cross(a, w) / c`` (Cramer's rule). Hence ``w`` is strictly inside the open cone
 spanned by ``a`` and ``b`` (``alpha > 0`` and ``beta > 0``) iff ``cross(w, b) c > 0`` and
-``cross(a, w) c > 0``: the test GEOMETRY.md states and ``exactcap.predicates`` implements
+``cross(a, w) c > 0``: the test GEOMETRY.md states and ``exactcap.geometry.predicates`` implements
 (there with the cone given counter-clockwise, so ``c > 0``).
 """
 

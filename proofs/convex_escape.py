@@ -1,4 +1,4 @@
-"""Why grasps of types 3 to 6 never immobilize (``exactcap.grasps``).
+"""Why grasps of types 3 to 6 never immobilize (``exactcap.grasps.model``).
 
 Claim (convex vertex). Let a finger sit at a convex vertex ``c`` whose edges have inward
 normals ``nu1, nu2`` with ``cross(nu1, nu2) > 0``, and let the other finger, at ``q``, be in

@@ -1,4 +1,4 @@
-"""Two facts the grown boundary relies on (``exactcap.grown``).
+"""Two facts the grown boundary relies on (``exactcap.discs.grown``).
 
 Claim 1 (concave vertices contribute no arc). Let ``v`` be a concave vertex, its edges
 leaving along unit vectors ``e1`` and ``e2`` (lengths ``L1, L2 > 0``), so the outside of the

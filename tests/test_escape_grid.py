@@ -4,8 +4,8 @@
 escape it finds is a real motion of the two fingers to the diagonal with the opening never
 exceeded; so finding none just below the sweep's ``d+`` (a grid search cannot prove caging,
 but it looks hard for a way out) and finding one just above it is independent evidence for
-the exact sweep (:mod:`exactcap.capture`); likewise for the release opening of a
-stretching grasp (:mod:`exactcap.release`).
+the exact sweep (:mod:`exactcap.cages.capture`); likewise for the release opening of a
+stretching grasp (:mod:`exactcap.cages.release`).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Exact arithmetic in square-root towers (exactcap.surds), checked against sympy."""
+"""Exact arithmetic in square-root towers (exactcap.arithmetic.surds), checked against sympy."""
 
 from __future__ import annotations
 

@@ -11,7 +11,7 @@ the bound's own computation. Sums and products use the exact rounding error (Two
 Dekker's TwoProduct) instead of ``u |result|``, so exact operations on exact inputs keep a
 zero bound and an exactly zero result is then certified. Overflow makes the bound infinite.
 
-A :class:`FloatContext` plays the part of :class:`exactcap.surds.SqrtTower`, so the exact
+A :class:`FloatContext` plays the part of :class:`exactcap.arithmetic.surds.SqrtTower`, so the exact
 grown-boundary and grasp code runs unchanged in float64 (the twin *is* the same algorithm).
 Every sign it takes is a decision: the context records it with its value and bound, and the
 decision is *certified* when ``|value| > bound``: then its sign is provably the exact one.
@@ -216,7 +216,7 @@ class BoundedFloat(SignOrdered):
         return self.tower.record(self.value, self.bound)
 
     def rational_value(self) -> None:
-        """Never known exactly (the interface of :class:`exactcap.surds.Surd`)."""
+        """Never known exactly (the interface of :class:`exactcap.arithmetic.surds.Surd`)."""
         return None
 
     def _compare(self, other: object) -> int | None:

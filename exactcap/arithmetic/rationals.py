@@ -14,11 +14,11 @@ which numbers enter, in the spirit of CPython's ``fractions.py``:
   exact binary value or to the shortest decimal that round-trips.
 
 JSON numbers are handed to :func:`to_rational` as their literal text, so ``0.1`` in a JSON
-file means exactly 1/10 (see :mod:`exactcap.io`).
+file means exactly 1/10 (see :mod:`exactcap.inputs.exact_json`).
 
 Exact values are returned as :class:`fractions.Fraction`: the standard library's rational,
 which every caller can use. The hot paths of exactcap do not compute with it; they work on
-integers over a common denominator (:mod:`exactcap.frame`).
+integers over a common denominator (:mod:`exactcap.arithmetic.frame`).
 """
 
 from __future__ import annotations

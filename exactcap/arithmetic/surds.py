@@ -13,8 +13,9 @@ about 2x faster than with ``Fraction``, measured by ``benchmarks.bench_discs``),
 its tower. Elements of
 different towers never mix.
 
-Number policy (as in :mod:`exactcap.rationals`): ``int``, ``Fraction`` and ``mpq`` mix freely
-with surds; floats are refused. Division by a surd multiplies by its inverse (conjugates).
+Number policy (as in :mod:`exactcap.arithmetic.rationals`): ``int``, ``Fraction`` and
+``mpq`` mix freely with surds; floats are refused. Division by a surd multiplies by its
+inverse (conjugates).
 
 Signs are exact. ``x = A + B*s_k`` with ``s_k`` the highest symbol in ``x``: if ``A`` and
 ``B`` have the same sign (or one is zero) that is the sign of ``x`` (``s_k > 0``); otherwise

@@ -1,8 +1,8 @@
 """Whole-polygon openings for an analysis: capture, convergence and release, together.
 
-:func:`global_results` runs the squeezing sweep (:mod:`exactcap.capture`) for the ranked
-grasps and the stretching sweep (:mod:`exactcap.release`) for the immobilizing stretching
-grasps of one :class:`~exactcap.analysis.Analysis`, exactly; ``exactcap analyse --global``
+:func:`global_results` runs the squeezing sweep (:mod:`exactcap.cages.capture`) for the ranked
+grasps and the stretching sweep (:mod:`exactcap.cages.release`) for the immobilizing stretching
+grasps of one :class:`~exactcap.grasps.analysis.Analysis`, exactly; ``exactcap analyse --global``
 prints the result. Cost: O(n^2 log n) for each sweep that has a grasp to serve.
 """
 

@@ -32,7 +32,7 @@ complete, step by step:
    1-Lipschitz, and the straight homotopy from ``x`` to ``pi(x)`` never increases the
    fingers' distance (``|(1-t)(p-q) + t(pi p - pi q)| <= |p - q|``). So the components of
    every sublevel set, and which of them meet the diagonal, are those inside ``(F ∩ B)^2``.
-2. *Convex pieces.* ``F ∩ B`` is cut into triangles ``T_i`` (:mod:`exactcap.free_space`).
+2. *Convex pieces.* ``F ∩ B`` is cut into triangles ``T_i`` (:mod:`exactcap.cages.free_space`).
    Each piece ``T_i x T_j`` is convex in R^4 and ``d^2`` is convex, so every sublevel set of
    a piece is convex, hence connected; its minimum is the squared distance between the two
    triangles.
@@ -42,13 +42,13 @@ complete, step by step:
    two one-factor moves whose common parts contain the two-factor one, so these links
    already join whatever the others would, at the same or a lower level. A link across edge
    ``e`` with the other factor ``T_j`` has value ``dist(e, T_j)^2``.
-4. *Exact sweep.* Then :mod:`exactcap.merge_tree` computes the components of every sublevel
+4. *Exact sweep.* Then :mod:`exactcap.cages.merge_tree` computes the components of every sublevel
    set at once (a Kruskal sweep), exactly: every value is a minimum of vertex-vertex and
    vertex-foot squared distances, rationals compared by cross-multiplication.
 
 Free-space motions are included by construction: a finger may leave the boundary and cross
 free space (Allen, Rimon and Burdick's "tunnels"), because the pieces cover all of
-``(F ∩ B)^2``, not only the contact space ``∂P x ∂P`` (:mod:`exactcap.contact_space` is
+``(F ∩ B)^2``, not only the contact space ``∂P x ∂P`` (:mod:`exactcap.cages.contact_space` is
 the contact-only search, an upper bound, kept for comparison).
 
 Each grasp's piece must have its minimum at the grasp (a local minimum of a convex function
@@ -219,7 +219,7 @@ class FreeSpaceCover:
     """
 
     def __init__(self, ring: Ring, triangulation: Triangulation | None = None) -> None:
-        """``triangulation`` defaults to :func:`~exactcap.free_space.triangulate_free_space`;
+        """``triangulation`` defaults to :func:`~exactcap.cages.free_space.triangulate_free_space`;
         any triangulation of a box minus the polygon, in the ring's frame with the ring's
         vertices first, gives the same values (the tests refine it to check)."""
         self.ring = ring
@@ -419,7 +419,7 @@ def global_openings(analysis: Analysis) -> list[GlobalOpenings]:
 
 class SublevelCover(Protocol):
     """What the squeezing sweep needs of a cover: pieces with connected sublevel sets, their
-    minima and links (:mod:`exactcap.merge_tree`), each grasp's piece and witnesses."""
+    minima and links (:mod:`exactcap.cages.merge_tree`), each grasp's piece and witnesses."""
 
     @property
     def node_values(self) -> Sequence[Ratio]: ...

@@ -1,19 +1,19 @@
 """The contact-space-only capture search: an upper bound on ``d+``, kept for comparison.
 
-Allen, Rimon and Burdick's caging graph searches the contact space ``∂P x ∂P``: both
-fingers stay on the boundary. Cells are pairs of edges (unordered); on a cell the squared
-distance is a convex quadratic in the two edge parameters, so a cell's sublevel sets are
-convex; neighbouring cells ``{a, b}`` and ``{a', b}`` (``a``, ``a'`` consecutive edges at
-vertex ``v``) meet along ``{v} x b`` with minimum ``dist(v, b)^2``. The same exact sweep as
-:mod:`exactcap.capture` (:mod:`exactcap.merge_tree`) then gives each grasp the least opening
-at which a *contact* motion reaches the diagonal.
+Allen, Rimon and Burdick's caging graph searches the contact space ``∂P x ∂P``: both fingers
+stay on the boundary. Cells are pairs of edges (unordered); on a cell the squared distance
+is a convex quadratic in the two edge parameters, so a cell's sublevel sets are convex;
+neighbouring cells ``{a, b}`` and ``{a', b}`` (``a``, ``a'`` consecutive edges at vertex
+``v``) meet along ``{v} x b`` with minimum ``dist(v, b)^2``. The same exact sweep as
+:mod:`exactcap.cages.capture` (:mod:`exactcap.cages.merge_tree`) then gives each grasp the
+least opening at which a *contact* motion reaches the diagonal.
 
 Every contact motion is a motion in free space, so this value is never below the true
 ``d+``; it is above it exactly when the cheapest escape needs a finger to leave the
 boundary and cross free space (the "tunnels" of Allen et al.: a finger moves straight
 towards the other until it meets the boundary again). :func:`contact_openings` exists to
 show that gap (see ``tests/test_capture.py``, the handle-like polygon); the answer of
-record is :func:`exactcap.capture.global_openings`.
+record is :func:`exactcap.cages.capture.global_openings`.
 
 Cost: O(n^2) cells and links, sorted in O(n^2 log n).
 """

@@ -1,11 +1,11 @@
 """The fingers' free space, bounded by a box and cut into triangles, exactly.
 
 The free space of one point finger is the closed complement ``F`` of the polygon's
-interior. For the global capture sweep (:mod:`exactcap.capture`) it is enough to keep the
+interior. For the global capture sweep (:mod:`exactcap.cages.capture`) it is enough to keep the
 part inside a box ``B`` that strictly contains the polygon: the nearest-point projection
 onto ``B`` maps ``F`` into ``F ∩ B``, moves no point of ``B``, and never increases the
 distance between two fingers, so a motion of the fingers with openings at most ``c`` maps to
-one inside the box (the argument is spelled out in :mod:`exactcap.capture`).
+one inside the box (the argument is spelled out in :mod:`exactcap.cages.capture`).
 
 ``B`` minus the polygon's interior is a polygon with one hole. Two cuts, from the leftmost
 vertex to the box's left side and from the rightmost vertex to its right side, split it into

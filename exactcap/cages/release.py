@@ -7,7 +7,7 @@ least ``c`` apart with ``c > d-``, the fingers cannot let the object go.
 
 Method, and why it is exact and complete:
 
-1. *Infinity is the box.* Let ``B`` be the free-space box of :mod:`exactcap.free_space`. A
+1. *Infinity is the box.* Let ``B`` be the free-space box of :mod:`exactcap.cages.free_space`. A
    configuration with a finger on ``∂B`` reaches infinity with ``d`` never decreasing: move
    that finger along the ray from the other finger through it (beyond ``∂B`` the ray never
    re-enters the convex ``B``, so never meets the polygon, and ``d`` grows). Conversely a
@@ -27,7 +27,7 @@ Method, and why it is exact and complete:
    components of ``{d >= c}`` in ``(F ∩ B)^2`` are those of a graph: nodes ``{a, b}``
    with value ``|a - b|^2``, links ``{a, b} - {a', b}`` for every triangulation edge
    ``a a'`` with value ``dist(b, [a, a'])^2`` (the least squared distance along that edge).
-3. *Exact sweep.* :func:`exactcap.merge_tree.sweep_merges` in decreasing order; ``d-`` is the
+3. *Exact sweep.* :func:`exactcap.cages.merge_tree.sweep_merges` in decreasing order; ``d-`` is the
    level at which ``g``'s class joins the root's.
 
 Cost: ``V ~ n`` triangulation vertices, ``E ~ 2n`` edges: ``E V`` vertex-segment distances
@@ -73,7 +73,7 @@ class VertexPairCover:
     """
 
     def __init__(self, ring: Ring, triangulation: Triangulation | None = None) -> None:
-        """``triangulation`` as for :class:`~exactcap.capture.FreeSpaceCover`."""
+        """``triangulation`` as for :class:`~exactcap.cages.capture.FreeSpaceCover`."""
         self.ring = ring
         tri = triangulate_free_space(ring) if triangulation is None else triangulation
         self.triangulation = tri

@@ -6,7 +6,7 @@ equilibrium of the claimed type and kind, that it immobilizes, and that the inte
 range lies in the exact capturing interval (paper IV-B). The certificate
 (``exactcap/certificates/schemas/certificate.schema.json``) records the inputs' SHA-256, the exact
 polygon, the tool version and, per claim, the verdict with its *witnesses*: the exact
-values of every deciding expression. :mod:`exactcap.verify`, a small standalone module,
+values of every deciding expression. :mod:`exactcap.certificates.verify`, a small standalone module,
 recomputes all of them from the polygon alone.
 
 Witness expressions, on the user's vertex list ``v`` with orientation sign ``s`` (+1

@@ -2,7 +2,7 @@
 
 ``exactcap analyse POLYGON.json [--json]`` prints every equilibrium grasp of the polygon
 with the capturing intervals of the immobilizing squeezing ones. ``exactcap check
-POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.checker`);
+POLYGON.json`` compares the float twin with the exact core (:mod:`exactcap.robustness.checker`);
 ``exactcap fuzz MODULE:FUNCTION`` fuzzes a user's float function (:mod:`exactcap.fuzz`).
 ``exactcap plot POLYGON.json -o FIG.png`` draws the best grasps (:mod:`exactcap.plotting`).
 Exit status: 0 on success (for ``check``: every float decision certified; for ``fuzz``:

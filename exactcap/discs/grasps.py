@@ -1,10 +1,10 @@
 """Immobilizing grasps of disc fingers of radius r > 0 and their capturing intervals, exactly.
 
 A disc finger of radius ``r`` touching the polygon is a point finger (its centre) touching
-the grown boundary (:mod:`exactcap.grown`). The grown boundary's reflex corners play the
+the grown boundary (:mod:`exactcap.discs.grown`). The grown boundary's reflex corners play the
 part of the concave vertices of the point-finger case, whatever their origin (an offset
 vertex, an arc meeting an offset edge, two arcs meeting), and its offset edges the part of
-the edges. So, on the grown boundary, exactly as in :mod:`exactcap.equilibrium`:
+the edges. So, on the grown boundary, exactly as in :mod:`exactcap.grasps.equilibrium`:
 
 - type 1, corners m and n: ``n - m`` strictly inside cone(m) and ``m - n`` strictly inside
   cone(n), where a corner's cone is spanned by the inward normals of its two pieces there
@@ -135,7 +135,7 @@ def analyse_disc(
 
     Squeezing grasps of types 1 and 2, then (if ``include_stretching``) stretching type 1.
     Covered squeezing grasps come first, by decreasing exact width ``hi - lo``; the rest
-    follow in boundary order. ``tower`` as in :func:`exactcap.grown.grow`.
+    follow in boundary order. ``tower`` as in :func:`exactcap.discs.grown.grow`.
     """
     return analyse_grown(grow(polygon, radius, tower), include_stretching=include_stretching)
 

@@ -9,7 +9,7 @@ to one of the vertex's edges or their far ends). ``G``'s boundary is the part of
 curve at distance exactly ``r`` from ``P``; the finger comes from outside, so only the outer
 component counts: pockets whose mouth is narrower than ``2r`` vanish with their features.
 
-Construction (all decisions exact, in a :class:`~exactcap.surds.SqrtTower`):
+Construction (all decisions exact, in a :class:`~exactcap.arithmetic.surds.SqrtTower`):
 
 1. raw pieces, counter-clockwise; every intersection of two non-adjacent pieces
    (segment-segment, segment-arc, arc-arc; collinear overlaps split at each other's ends);
@@ -192,9 +192,9 @@ def build_grown_boundary(
 
     ``points`` (the ring's vertices, counter-clockwise) and ``r`` are Fractions or elements
     of ``tower``: a :class:`SqrtTower` (exact) or a
-    :class:`~exactcap.bounded_floats.FloatContext` (the float twin). ``prefilter`` enables
-    the rigorous bounding-box skips; the checker turns it off so that the exact and the float
-    run take the same signs in the same order.
+    :class:`~exactcap.arithmetic.bounded_floats.FloatContext` (the float twin).
+    ``prefilter`` enables the rigorous bounding-box skips; the checker turns it off so that
+    the exact and the float run take the same signs in the same order.
     """
     n = len(points)
     reflex = []

@@ -3,7 +3,8 @@
 :class:`Polygon` keeps the user's vertex list exactly as given (either orientation, the
 user's indices) and validates it exactly. Its :attr:`Polygon.ring` is the same boundary as
 exactcap's algorithms see it: counter-clockwise, integer coordinates over the common
-denominator (:class:`exactcap.frame.IntegerFrame`), with the map back to the user's indices.
+denominator (:class:`exactcap.arithmetic.frame.IntegerFrame`), with the map back to the
+user's indices.
 
 User indexing (``GEOMETRY.md``): vertex ``i`` is the i-th pair given; edge ``j`` runs from
 vertex ``j`` to vertex ``j + 1 mod n``. Every index in every message and output is the
@@ -56,7 +57,7 @@ class Ring:
     ``k`` to ``k + 1``) is the chain of user edges ``user_chain[k]`` (one edge unless
     collinear vertices were merged). ``reflex[k]`` marks concave vertices. The cone of ring
     vertex ``k`` is the open cone of its edges' inward normals, from ``cone_a[k]`` to
-    ``cone_b[k]`` counter-clockwise (:mod:`exactcap.predicates`). ``user_xs``/``user_ys``
+    ``cone_b[k]`` counter-clockwise (:mod:`exactcap.geometry.predicates`). ``user_xs``/``user_ys``
     hold every user vertex in frame units, merged ones included, and ``points`` the ring's
     vertices in the user's units.
     """
@@ -139,7 +140,7 @@ class Polygon:
     """A simple polygon with exact rational vertices, validated on construction.
 
     ``Polygon(vertices)`` takes pairs of exact numbers: ``int``, ``str`` (``"0.1"``,
-    ``"1/3"``), ``Fraction``, gmpy2 ``mpq`` (see :mod:`exactcap.rationals`). Floats are
+    ``"1/3"``), ``Fraction``, gmpy2 ``mpq`` (see :mod:`exactcap.arithmetic.rationals`). Floats are
     refused; :meth:`from_floats` converts them explicitly. Raises :class:`PolygonError` (or
     :class:`NumberError` for a bad coordinate) with a one-line message naming the place.
 

@@ -1,8 +1,8 @@
 """Exact geometric predicates on integer coordinates.
 
 Every function here decides a sign and returns a boolean or an enum; none constructs a
-point (constructions live in :mod:`exactcap.constructions`). Inputs are Python ``int``s:
-the polygon's coordinates scaled by their common denominator (:mod:`exactcap.frame`). All
+point (constructions live in :mod:`exactcap.geometry.constructions`). Inputs are Python ``int``s:
+the polygon's coordinates scaled by their common denominator (:mod:`exactcap.arithmetic.frame`). All
 predicates are homogeneous, so their answers are those of the rational input. Each costs a
 constant number of integer multiplications, O(M(b)) for b-bit coordinates.
 

@@ -2,7 +2,7 @@
 
 These functions work on integer coordinates and ring indices (edge ``k`` runs from vertex
 ``k`` to vertex ``k + 1 mod n``) and report what they find as data; mapping ring indices to
-the user's indices and wording the message is :mod:`exactcap.polygon`'s job.
+the user's indices and wording the message is :mod:`exactcap.geometry.polygon`'s job.
 
 The self-intersection test is the Shamos-Hoey sweep, O(n log n): a sweep over the vertices
 in lexicographic order (equivalent, for every orientation test, to a sweep by a line turned

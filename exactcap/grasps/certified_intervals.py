@@ -40,7 +40,7 @@ __all__ = ["IntervalBlock", "interval_block", "rows_with_interval"]
 class IntervalBlock:
     """Capturing intervals of accepted pairs: the witness and enclosures of both squares.
 
-    ``witness`` indexes the candidate list of :func:`exactcap.intervals.interval_candidates`
+    ``witness`` indexes the candidate list of :func:`exactcap.grasps.intervals.interval_candidates`
     (first least candidate). ``lo2``/``hi2`` are ``[low, high]`` float enclosures of
     ``|mn|^2`` and ``D*^2`` in the policy's units (frame units for the exact policy); the
     twin's are points. ``exact`` lists, by position, intervals the exact fallback computed.

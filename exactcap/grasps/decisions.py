@@ -1,16 +1,16 @@
 """The predicates of the algorithm as difference-product forms, shared by every engine.
 
 Each function here builds, for a candidate pair (a ring vertex or edge against an array of
-others), the named :mod:`exactcap.float_kernel` forms whose signs decide it, with the sign
+others), the named :mod:`exactcap.geometry.float_kernel` forms whose signs decide it, with the sign
 each must have (the ``*_REQUIREMENTS`` tables). The forms are built on whatever the
-coordinate arrays hold: the float twin's doubles (:mod:`exactcap.float_twin`), the exact
-filter's doubles of frame integers (:mod:`exactcap.engine`), exact rationals for
-explanations (:mod:`exactcap.explain`), or per-coordinate exactness flags (the checker).
+coordinate arrays hold: the float twin's doubles (:mod:`exactcap.robustness.float_twin`), the exact
+filter's doubles of frame integers (:mod:`exactcap.grasps.policies`), exact rationals for
+explanations (:mod:`exactcap.grasps.explain`), or per-coordinate exactness flags (the checker).
 So every engine decides exactly the same expressions, and the checker certifies the very
 expression the twin computed. Building is O(1) numpy operations per row.
 
-The conditions are those of :mod:`exactcap.equilibrium` (paper Section II, ``GEOMETRY.md``),
-written as sign tests of forms; the interval candidates those of :mod:`exactcap.intervals`
+The conditions are those of :mod:`exactcap.grasps.equilibrium` (paper Section II, ``GEOMETRY.md``),
+written as sign tests of forms; the interval candidates those of :mod:`exactcap.grasps.intervals`
 (paper IV-B).
 """
 

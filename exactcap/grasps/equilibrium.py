@@ -1,11 +1,12 @@
 """Equilibrium conditions of two point fingers (paper Section II, ``GEOMETRY.md``).
 
 Each predicate decides whether a pair of boundary features of a counter-clockwise
-:class:`~exactcap.polygon.Ring` holds a strict frictionless equilibrium grasp, and of which
-kind, and returns a :class:`GraspKind` or ``None``. None constructs anything; where the grasp
-is found is :mod:`exactcap.grasps`'s job. Boundary cases (a direction exactly on a cone's
-bounding ray, a foot exactly at an edge's end, overlapping projections that meet in one
-point) are not strict and give ``None``. Each predicate is O(1) integer operations.
+:class:`~exactcap.geometry.polygon.Ring` holds a strict frictionless equilibrium grasp, and
+of which kind, and returns a :class:`GraspKind` or ``None``. None constructs anything; where
+the grasp is found is :mod:`exactcap.grasps.construction`'s job. Boundary cases (a direction
+exactly on a cone's bounding ray, a foot exactly at an edge's end, overlapping projections
+that meet in one point) are not strict and give ``None``. Each predicate is O(1) integer
+operations.
 
 The conditions, with ``cone(v)`` the open cone of inward normals at vertex ``v``:
 

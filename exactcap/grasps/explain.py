@@ -1,7 +1,7 @@
 """Exact reasons: why a pair of features is, or is not, an equilibrium grasp of a kind.
 
 :func:`explain` evaluates, exactly and in the user's units, the same named decisions the
-float twin and the checker use (:mod:`exactcap.float_twin`), on the exact polygon's own
+float twin and the checker use (:mod:`exactcap.robustness.float_twin`), on the exact polygon's own
 counter-clockwise ring with its exact concavity. Each comes back with its exact value and
 whether it meets the requirement of the asked kind, so a report can say, for example,
 "vertices 2 and 7: cone at the first vertex, first ray = 0 (needs > 0)". O(1) per call
@@ -56,7 +56,7 @@ class ExactReason:
 
 
 class ExactView:
-    """A polygon's exact ring as a :class:`~exactcap.decisions.RingView` of exact rationals."""
+    """A polygon's exact ring as a :class:`~exactcap.grasps.decisions.RingView` of rationals."""
 
     def __init__(self, polygon: Polygon) -> None:
         ring = polygon.ring

@@ -4,7 +4,7 @@ A :class:`GraspTable` holds one row per grasp: its shape (vertex-vertex, vertex-
 edge-edge), ring indices in output order, kind, type and, for squeezing types 1 and 2,
 the certified witness of ``D*`` with float enclosures of both squared ends. Every row is
 exactly determined (its decisions were certified or computed exactly by the engine); the
-exact :class:`~exactcap.grasps.Grasp`, with its rationals, is built only when asked for,
+exact :class:`~exactcap.grasps.model.Grasp`, with its rationals, is built only when asked for,
 by :class:`GraspList`. About 60 bytes a grasp instead of a kilobyte of Python objects.
 """
 

@@ -1,15 +1,15 @@
 """Limits on untrusted input: what exactcap refuses before it spends time or memory on it.
 
-Every loader checks these (:func:`exactcap.io.load_polygon`, :mod:`exactcap.batch`), each
-failure a one-line :class:`~exactcap.errors.InputError`. The defaults admit every polygon
-the analysis can handle in reasonable time and memory on one machine, and nothing that
-could exhaust it:
+Every loader checks these (:func:`exactcap.inputs.polygon_files.load_polygon`,
+:mod:`exactcap.batch`), each failure a one-line :class:`~exactcap.errors.InputError`. The
+defaults admit every polygon the analysis can handle in reasonable time and memory on one
+machine, and nothing that could exhaust it:
 
 * file size (64 MiB), checked before reading;
 * JSON nesting depth (32; a polygon file needs 3), checked by a linear scan that stops at
   the first bracket too deep, before the JSON parser recurses;
-* number literals: digits and decimal exponent (:data:`exactcap.rationals.MAX_DIGITS`,
-  :data:`exactcap.rationals.MAX_EXPONENT`), checked while parsing;
+* number literals: digits and decimal exponent (:data:`exactcap.arithmetic.rationals.MAX_DIGITS`,
+  :data:`exactcap.arithmetic.rationals.MAX_EXPONENT`), checked while parsing;
 * vertex count (100 000);
 * bits of each coordinate's numerator and denominator (4096), and of the common
   denominator of all coordinates (16384), which bounds every integer the exact

@@ -63,7 +63,7 @@ TYPE_COLOURS: Mapping[GraspType, str] = {
     GraspType.CONVEX_CONCAVE: "#8c564b",
     GraspType.CONVEX_CONVEX: "#bcbd22",
 }
-#: One colour per checker verdict (:mod:`exactcap.checker`).
+#: One colour per checker verdict (:mod:`exactcap.robustness.checker`).
 VERDICT_COLOURS: Mapping[str, str] = {
     "certified": "#2ca02c",
     "fragile": "#ff7f0e",
@@ -204,7 +204,7 @@ def draw_grasp(
 ) -> None:
     """One grasp as in the paper's Fig. 8: finger circles and the ``D*`` segment.
 
-    ``grasp`` is an exact :class:`~exactcap.grasps.Grasp` (coloured by its type unless
+    ``grasp`` is an exact :class:`~exactcap.grasps.model.Grasp` (coloured by its type unless
     ``colour`` is given) or a prepared :class:`GraspDrawing`. The circles' radius is 2% of
     the polygon's extent, a marker size rather than a finger radius.
     """

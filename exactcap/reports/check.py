@@ -1,4 +1,4 @@
-"""Rendering a :class:`~exactcap.checker.CheckReport` as text or as a JSON-ready dict."""
+"""Rendering a :class:`~exactcap.robustness.checker.CheckReport` as text or as a JSON-ready dict."""
 
 from __future__ import annotations
 

@@ -47,7 +47,7 @@ def _features(analysis: DiscAnalysis, grasp: DiscGrasp) -> list[str]:
 
 
 def render_disc_report(analysis: DiscAnalysis) -> str:
-    """The human-readable report of :func:`exactcap.disc_grasps.analyse_disc`."""
+    """The human-readable report of :func:`exactcap.discs.grasps.analyse_disc`."""
     boundary = analysis.boundary
     polygon = boundary.polygon
     reflex = [c for c in boundary.corners if c.reflex]

@@ -19,7 +19,8 @@ __all__ = ["float_analysis_document", "render_float_report"]
 def render_float_report(analysis: Any, polygon: Any) -> str:
     """The float twin's result as text, in the layout of :func:`render_report`.
 
-    ``analysis`` is a :class:`exactcap.float_twin.FloatAnalysis` of ``polygon``'s doubles.
+    ``analysis`` is a :class:`exactcap.robustness.float_twin.FloatAnalysis` of ``polygon``'s
+    doubles.
     """
 
     def point(p: tuple[float, float]) -> str:
@@ -68,7 +69,7 @@ def float_analysis_document(analysis: Any, polygon: Polygon) -> dict[str, Any]:
 
     Exact strings become the twin's floats (``lo_squared`` is a number here); the
     ``"engine"`` key says which side produced it. ``analysis`` is a
-    :class:`exactcap.float_twin.FloatAnalysis` of ``polygon``'s nearest doubles.
+    :class:`exactcap.robustness.float_twin.FloatAnalysis` of ``polygon``'s nearest doubles.
     """
     grasps = []
     for grasp in analysis.grasps:

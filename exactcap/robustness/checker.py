@@ -3,7 +3,7 @@
 :func:`check` runs the exact analysis of a polygon and the float twin on the nearest doubles
 of its coordinates (what a float user's program sees), then, for every decision the twin
 made, decides whether it is *certified*: provably the same as the exact decision, either
-because the float value is beyond its static error bound (:func:`exactcap.float_kernel.
+because the float value is beyond its static error bound (:func:`exactcap.geometry.float_kernel.
 static_bound`), or because error-free transformations show the float evaluation was exact
 on exactly representable inputs. A decision that is not certified is *fragile* when it
 happens to agree with the exact one and *flipped* when it does not; the exact value of the

@@ -1,13 +1,14 @@
 """``exactcap check --radius R``: the disc-finger float twin against the exact analysis.
 
-The float twin is the exact algorithm itself (:mod:`exactcap.grown`,
-:mod:`exactcap.disc_grasps`) run in a :class:`~exactcap.bounded_floats.FloatContext`: every
-operation is the float64 operation a float implementation performs, on the nearest doubles
-of the input, and carries a proven bound on its error. The exact reference runs the same
-code with the same inputs lifted into a logging :class:`~exactcap.surds.SqrtTower`, without
-the bounding-box prefilters, so both runs take their signs in the same order: within each
-scope (the grown boundary, one grasp candidate, the ranking) the first position where the
-signs differ is the decision that flipped, and its exact value is known.
+The float twin is the exact algorithm itself (:mod:`exactcap.discs.grown`,
+:mod:`exactcap.discs.grasps`) run in a
+:class:`~exactcap.arithmetic.bounded_floats.FloatContext`: every operation is the float64
+operation a float implementation performs, on the nearest doubles of the input, and carries
+a proven bound on its error. The exact reference runs the same code with the same inputs
+lifted into a logging :class:`~exactcap.arithmetic.surds.SqrtTower`, without the
+bounding-box prefilters, so both runs take their signs in the same order: within each scope
+(the grown boundary, one grasp candidate, the ranking) the first position where the signs
+differ is the decision that flipped, and its exact value is known.
 
 Verdicts, per grasp (immobilizing or not) found by either side:
 

@@ -3,11 +3,12 @@
 Same grasp types and kinds, same capturing intervals (paper IV-B), same output shape, same
 user indices; but every decision is the sign of a float64 expression, and the polygon's
 orientation and concavity are decided in floats too. It runs on the vectorised engine
-(:mod:`exactcap.engine`) with the :class:`~exactcap.engine.FloatPolicy`: the same row
-loops and the same :mod:`exactcap.decisions` forms as the exact analysis, only without
-certification. The only tolerance is the explicit ``eps`` (default 0): a strict test
-``x > 0`` becomes ``x > eps``, ``x < 0`` becomes ``x < -eps``, and "edges are parallel" is
-``|cross| <= eps``; a negative ``eps`` makes the tests inclusive. Nothing else hides an error.
+(:mod:`exactcap.grasps.enumeration`) with the :class:`~exactcap.grasps.policies.FloatPolicy`:
+the same row loops and the same :mod:`exactcap.grasps.decisions` forms as the exact
+analysis, only without certification. The only tolerance is the explicit ``eps`` (default
+0): a strict test ``x > 0`` becomes ``x > eps``, ``x < 0`` becomes ``x < -eps``, and "edges
+are parallel" is ``|cross| <= eps``; a negative ``eps`` makes the tests inclusive. Nothing
+else hides an error.
 
 Complexity: O(n**2) vectorised float work plus O(1) per grasp found.
 """
@@ -83,7 +84,7 @@ class FloatInterval:
 
 @dataclass(frozen=True, slots=True)
 class FloatGrasp:
-    """One grasp found by the twin, shaped like :class:`exactcap.grasps.Grasp` with floats."""
+    """One grasp found by the twin, shaped like :class:`exactcap.grasps.model.Grasp` with floats."""
 
     type: GraspType
     kind: GraspKind
@@ -151,7 +152,7 @@ def iter_float_rows(
 ) -> Iterator[_Rows]:
     """Stream the twin's accepted pairs in blocks of ``chunk_rows`` ring rows (unordered).
 
-    ``types`` restricts the search as in :func:`exactcap.analysis.iter_tables`.
+    ``types`` restricts the search as in :func:`exactcap.grasps.analysis.iter_tables`.
     """
     yield from _rows_of(float_ring(vertices, eps), include_stretching, types, chunk_rows)
 
