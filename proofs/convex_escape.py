@@ -18,7 +18,7 @@ directions along the circle leave the closed wedge at first order, so the finger
 moves into free space while the distance stays fixed, and the object is not immobilized.
 This covers types 4 (convex vertex and edge), 5 and 6. Type 3 escapes by translating
 both fingers along the two antiparallel edges, which keeps both on the boundary.
-``tests/test_escape.py`` carries out these motions exactly on random polygons.
+``tests/grasps/test_escape.py`` carries out these motions exactly on random polygons.
 """
 
 from __future__ import annotations

@@ -5,9 +5,13 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Sequence
 from fractions import Fraction
+from pathlib import Path
 from typing import Any
 
 from exactcap import Analysis, EdgeFeature, Grasp
+
+#: The repository root (examples/, notebooks/, exactcap/ are below it).
+ROOT = Path(__file__).resolve().parent.parent
 
 Point = tuple[Fraction, Fraction]
 NOTCHED_RECTANGLE = [

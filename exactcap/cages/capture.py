@@ -16,7 +16,7 @@ squeezing grasp ``g`` (a strict local minimum of ``d``):
 The paper's ``D*`` (IV-B) never exceeded ``d+`` on any polygon tried, but it is not always
 below the convergence opening: its argument has each finger reach an end of its own edges,
 a contact-space argument, and a finger can leave an edge mid-way through free space into
-another grasp's basin (``examples/overhang-notch.json``, ``tests/test_capture.py``).
+another grasp's basin (``examples/overhang-notch.json``, ``tests/cages/test_capture.py``).
 
 Grasps are unordered: swapping the fingers is the same grasp, so the sweep runs on the
 unordered pairs (the quotient of ``F x F`` by the swap), where ``g`` and its swap are one

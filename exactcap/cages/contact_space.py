@@ -12,7 +12,7 @@ Every contact motion is a motion in free space, so this value is never below the
 ``d+``; it is above it exactly when the cheapest escape needs a finger to leave the
 boundary and cross free space (the "tunnels" of Allen et al.: a finger moves straight
 towards the other until it meets the boundary again). :func:`contact_openings` exists to
-show that gap (see ``tests/test_capture.py``, the handle-like polygon); the answer of
+show that gap (see ``tests/cages/test_capture.py``, the handle-like polygon); the answer of
 record is :func:`exactcap.cages.capture.global_openings`.
 
 Cost: O(n^2) cells and links, sorted in O(n^2 log n).

@@ -24,7 +24,7 @@ in floating point loses at most a factor ``1 + 8u``. The bound returned,
 covers all second-order terms and, through the absolute terms, gradual underflow (an
 input rounded into the subnormal range is off by up to ``2**-1075`` absolutely, not
 relatively). So ``|fl(E(x~)) - E(x)| <= bound`` whenever no intermediate overflows (an
-infinite or NaN value has an infinite bound). ``tests/test_float_kernel.py`` checks this
+infinite or NaN value has an infinite bound). ``tests/geometry/test_float_kernel.py`` checks this
 against exact arithmetic on adversarial inputs.
 
 The static bound cannot certify a zero. :func:`evaluated_exactly` can: it uses error-free

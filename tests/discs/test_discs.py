@@ -24,9 +24,9 @@ from exactcap.reports.discs import disc_document
 from exactcap.reports.formatting import dumps
 from exactcap.robustness.disc_checker import check_disc
 from exactcap.strategies import simple_polygons, star_polygons
-from tests.helpers import NOTCHED_RECTANGLE, feature_tuple
+from tests.helpers import NOTCHED_RECTANGLE, ROOT, feature_tuple
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+EXAMPLES = ROOT / "examples"
 SAMPLES = [
     "notched-rectangle.json",
     "lambda-notch.json",

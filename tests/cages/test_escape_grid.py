@@ -18,15 +18,15 @@ import pytest
 from exactcap import GraspKind, GraspType, Polygon, analyse
 from exactcap.cages.analysis import global_results
 from exactcap.cages.capture import global_openings
+from tests.cages.test_capture import DOVETAIL, FORK, OVERHANG_NOTCH
 from tests.escape_grid import EscapeGrid
 from tests.helpers import NOTCHED_RECTANGLE, as_fractions
-from tests.test_capture import DOVETAIL, FORK, OVERHANG_NOTCH
 
 pytestmark = pytest.mark.slow
 
 
 def test_notched_rectangle_capture_opening_is_six() -> None:
-    """The sweep's d+ = 6 (hand-derived in tests/test_capture.py): no grid escape at 0.999 D*
+    """The sweep's d+ = 6 (hand-derived in tests/cages/test_capture.py): no grid escape at 0.999 D*
     or at 5.99, one at 6.01."""
     analysis = analyse(Polygon(NOTCHED_RECTANGLE))
     (openings,) = global_openings(analysis)
@@ -65,7 +65,7 @@ def test_no_escape_below_the_capture_opening(name: str) -> None:
 
 
 def test_fork_escapes_below_the_contact_only_value() -> None:
-    """The handle-like polygon: d+ = 17/sqrt(10) = 5.376 (tests/test_capture.py). No grid
+    """The handle-like polygon: d+ = 17/sqrt(10) = 5.376 (tests/cages/test_capture.py). No grid
     escape at 0.99 d+; one at 1.05 d+ = 5.645, below the contact-only search's 13/sqrt(5) =
     5.814: a real escape the contact-space search misses. The start is the grid point
     (-5/4, -5) next to the grasp's foot (-21/17, -84/17), joined to it by a straight move in
@@ -80,7 +80,7 @@ def test_fork_escapes_below_the_contact_only_value() -> None:
 
 
 def test_overhang_notch_basins_meet_below_the_paper_interval() -> None:
-    """The counterexample of tests/test_capture.py, searched independently: from grasp
+    """The counterexample of tests/cages/test_capture.py, searched independently: from grasp
     (v7, e2) (the lower finger at the slot's grid point (6, 1/2), a straight move inside
     the slot from the grasp's foot) the grid reaches grasp (v7, e0) at opening sqrt(291),
     below the paper's D* = sqrt(292), and not at sqrt(289.9), below the sweep's sqrt(290)."""
@@ -93,7 +93,7 @@ def test_overhang_notch_basins_meet_below_the_paper_interval() -> None:
 
 
 def test_dovetail_release_opening() -> None:
-    """Stretching: d- = 100/sqrt(109) = 9.578 (tests/test_capture.py). The grid releases the
+    """Stretching: d- = 100/sqrt(109) = 9.578 (tests/cages/test_capture.py). The grid releases the
     object at 0.95 d- and finds no release at 1.01 d- (its moves keep a margin of half a
     spacing, so releases need some room below d-)."""
     polygon = Polygon(DOVETAIL)

@@ -23,8 +23,8 @@ from exactcap.inputs.exact_json import parse_json
 from exactcap.inputs.polygon_files import load_polygon
 from exactcap.strategies import notched_rectangles, simple_polygons, star_polygons
 from exactcap.verify import VerificationError, verify
+from tests.helpers import ROOT
 
-ROOT = Path(__file__).parent.parent
 EXAMPLES = ["notched-rectangle", "lambda-notch", "t-shape"]
 SCHEMAS = ROOT / "exactcap" / "certificates" / "schemas"
 

@@ -27,9 +27,9 @@ from exactcap.grasps.model import GraspType
 from exactcap.inputs.polygon_files import load_polygon
 from exactcap.plotting import TYPE_COLOURS, GraspDrawing, gallery, plot_analysis, plot_check
 from exactcap.robustness.checker import check
-from tests.helpers import NOTCHED_RECTANGLE
+from tests.helpers import NOTCHED_RECTANGLE, ROOT
 
-EXAMPLES = Path(__file__).parent.parent / "examples"
+EXAMPLES = ROOT / "examples"
 
 
 def rgb(hex_colour: str) -> tuple[int, int, int]:

@@ -5,7 +5,7 @@ counterexample to "paper interval within convergence interval"; then the propert
 hold (paper hi <= capture, paper hi <= contact-space convergence, convergence <= capture <=
 contact-only capture, invariance under exact similarities); then the pieces: the
 free-space triangulation and the merge sweep. The independent grid validation is in
-``tests/test_escape_grid.py`` (slow).
+``tests/cages/test_escape_grid.py`` (slow).
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ import json
 from collections.abc import Sequence
 from dataclasses import replace
 from fractions import Fraction
-from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -38,10 +37,10 @@ from exactcap.cages.merge_tree import exact_order, sweep_merges
 from exactcap.cages.release import StretchingSink, VertexPairCover, release_openings
 from exactcap.cli import main
 from exactcap.errors import InvariantError
-from tests.helpers import NOTCHED_RECTANGLE, as_fractions, point_location
-from tests.test_metamorphic import Similarity, polygons, similarities
+from tests.grasps.test_metamorphic import Similarity, polygons, similarities
+from tests.helpers import NOTCHED_RECTANGLE, ROOT, as_fractions, point_location
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+EXAMPLES = ROOT / "examples"
 
 
 def _example(name: str) -> list[list[int]]:
@@ -110,7 +109,7 @@ def test_fork_contact_only_search_overstates_capture() -> None:
     T2 it must reach the valley's root V, and the upper finger is then at best at the foot
     (2/5, 1/5) on edge P -> A: squared distance cross((2, 1), V - A)^2 / 5 = 13^2 / 5, which
     the contact search reports (13/sqrt(5) = 5.81 > 5.38). The grid search in
-    tests/test_escape_grid.py finds a real escape below 5.81, so 169/5 is not d+.
+    tests/cages/test_escape_grid.py finds a real escape below 5.81, so 169/5 is not d+.
     """
     analysis = analyse(Polygon(FORK))
     (grasp,) = [g for g in analysis.ranked if g.features[0].index == 1]
@@ -342,7 +341,7 @@ def test_openings_transform_exactly(
 
 @pytest.mark.parametrize("vertices", [FORK, FLANGED_BAR, DOVETAIL])
 def test_hand_cases_under_similarities(vertices: list[list[int]]) -> None:
-    from tests.test_metamorphic import MIRROR, REVERSE, ROTATIONS, cyclic, rotation, scaling
+    from tests.grasps.test_metamorphic import MIRROR, REVERSE, ROTATIONS, cyclic, rotation, scaling
 
     exact = as_fractions(vertices)
     for t in [MIRROR, REVERSE, cyclic(3), scaling(Fraction(2, 7)), rotation(*ROTATIONS[0])]:

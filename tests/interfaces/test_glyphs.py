@@ -32,8 +32,9 @@ from exactcap.glyphs import (
     write_gallery,
 )
 from exactcap.inputs.polygon_files import load_polygon
+from tests.helpers import ROOT
 
-EXAMPLES = Path(__file__).parent.parent / "examples" / "glyphs"
+EXAMPLES = ROOT / "examples" / "glyphs"
 Point = tuple[Fraction, Fraction]
 Segment = tuple[Point, ...]
 

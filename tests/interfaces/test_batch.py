@@ -15,8 +15,7 @@ import pytest
 from benchmarks.polygons import random_star_polygon
 from exactcap.batch import BatchOptions, Item, analyse_item, iter_items, run_batch
 from exactcap.cli import main
-
-ROOT = Path(__file__).parent.parent
+from tests.helpers import ROOT
 
 
 def dataset(folder: Path, count: int, bad_every: int = 7) -> list[str]:

@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 
 from exactcap.cli import main
-from tests.helpers import NOTCHED_RECTANGLE
+from tests.helpers import NOTCHED_RECTANGLE, ROOT
 
-EXAMPLE = Path(__file__).parent.parent / "examples" / "notched-rectangle.json"
+EXAMPLE = ROOT / "examples" / "notched-rectangle.json"
 
 
 def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:

@@ -10,7 +10,7 @@ byte for byte (they depend on the matplotlib and FreeType versions).
 
 To refresh the stored outputs after a deliberate change::
 
-    python -m tests.test_notebooks
+    python -m tests.interfaces.test_notebooks
 """
 
 from __future__ import annotations
@@ -23,7 +23,9 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
-FOLDER = Path(__file__).parent.parent / "notebooks"
+from tests.helpers import ROOT
+
+FOLDER = ROOT / "notebooks"
 NOTEBOOKS = sorted(FOLDER.glob("*.ipynb"))
 
 

@@ -19,10 +19,10 @@ from exactcap.strategies import (
     simple_polygons,
     star_polygons,
 )
-from tests.helpers import NOTCHED_RECTANGLE
+from tests.helpers import NOTCHED_RECTANGLE, ROOT
 
-EXAMPLE = Path(__file__).parent.parent / "examples" / "notched-rectangle.json"
-#: Found by the fuzzer on the decimal notched-rectangle family (tests/test_fuzz.py): the
+EXAMPLE = ROOT / "examples" / "notched-rectangle.json"
+#: Found by the fuzzer on the decimal notched-rectangle family (tests/robustness/test_fuzz.py): the
 #: V apex (0.3, 0.5) lies exactly on the ray of the Lambda apex (0.1, 0.1)'s cone, where
 #: binary floats compute a positive cross product.
 FUZZED = [[0, 0], ["0.1", 0], ["0.1", "0.1"], ["0.3", 0], [10, 0], [10, 6], ["0.4", 6],

@@ -18,8 +18,9 @@ from exactcap.cli import main
 from exactcap.discs.grasps import analyse_disc
 from exactcap.inputs.polygon_files import load_polygon
 from exactcap.robustness.disc_checker import check_disc
+from tests.helpers import ROOT
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+EXAMPLES = ROOT / "examples"
 # Large coprime-ish integers: no parallel edges, right angles or other exact coincidences.
 GENERIC = [[0, 0], [701, 13], [903, 517], [611, 402], [297, 911], [-103, 488], [211, 309]]
 

@@ -14,9 +14,9 @@ import re
 import subprocess
 import sys
 import tomllib
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from tests.helpers import ROOT
+
 #: Distribution name -> top-level module, where they differ.
 MODULE_OF = {"tqdm": "tqdm", "numpy": "numpy", "gmpy2": "gmpy2"}
 

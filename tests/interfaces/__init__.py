@@ -1,0 +1,1 @@
+"""Tests of the interfaces: the command line, batches, pictures, glyphs, interop, packaging."""
