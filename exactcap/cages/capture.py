@@ -211,6 +211,47 @@ def ranked_sinks(analysis: Analysis) -> list[GraspSink]:
     )
 
 
+def _edge_triangle_distances(tri: Triangulation) -> list[list[Ratio]]:
+    """``[e][t]``: the least squared distance between edge ``e`` and triangle ``t``, exactly.
+
+    O(n^2) exact operations: every vertex against every edge, then each edge-triangle pair
+    from its edges' segment-segment distances (zero where they touch).
+    """
+    xs, ys, edges = tri.xs, tri.ys, tri.edges
+    # Vertex-to-segment squared distances, every vertex against every edge.
+    to_edge = [
+        [squared_distance_to_segment(xs[v], ys[v], xs[a], ys[a], xs[b], ys[b]) for a, b in edges]
+        for v in range(len(xs))
+    ]
+    corners = [set(t) for t in tri.triangles]
+
+    def segment_segment(e: int, f: int) -> Ratio:
+        (a, b), (c, d) = edges[e], edges[f]
+        if a in (c, d) or b in (c, d):
+            return _ZERO  # edges of a triangulation meet only at shared vertices
+        best = ratio_min(to_edge[a][f], to_edge[b][f])
+        return ratio_min(best, ratio_min(to_edge[c][e], to_edge[d][e]))
+
+    # Segment-to-triangle: zero when the edge touches the triangle (they can only meet
+    # at a corner), else the least distance to the triangle's three edges.
+    edge_triangle: list[list[Ratio]] = []
+    for e, (a, b) in enumerate(edges):
+        row = []
+        for t, sides in enumerate(tri.triangle_edges):
+            if a in corners[t] or b in corners[t]:
+                row.append(_ZERO)
+            else:
+                f, g, h = sides
+                row.append(
+                    ratio_min(
+                        segment_segment(e, f),
+                        ratio_min(segment_segment(e, g), segment_segment(e, h)),
+                    )
+                )
+        edge_triangle.append(row)
+    return edge_triangle
+
+
 class FreeSpaceCover:
     """The pieces ``T_i x T_j`` (unordered) of the bounded free space and their links.
 
@@ -225,43 +266,10 @@ class FreeSpaceCover:
         self.ring = ring
         tri = triangulate_free_space(ring) if triangulation is None else triangulation
         self.triangulation = tri
-        xs, ys, edges = tri.xs, tri.ys, tri.edges
         m = len(tri.triangles)
         self.size = m
-        # Vertex-to-segment squared distances, every vertex against every edge.
-        to_edge = [
-            [
-                squared_distance_to_segment(xs[v], ys[v], xs[a], ys[a], xs[b], ys[b])
-                for a, b in edges
-            ]
-            for v in range(len(xs))
-        ]
         corners = [set(t) for t in tri.triangles]
-
-        def segment_segment(e: int, f: int) -> Ratio:
-            (a, b), (c, d) = edges[e], edges[f]
-            if a in (c, d) or b in (c, d):
-                return _ZERO  # edges of a triangulation meet only at shared vertices
-            best = ratio_min(to_edge[a][f], to_edge[b][f])
-            return ratio_min(best, ratio_min(to_edge[c][e], to_edge[d][e]))
-
-        # Segment-to-triangle: zero when the edge touches the triangle (they can only meet
-        # at a corner), else the least distance to the triangle's three edges.
-        edge_triangle: list[list[Ratio]] = []
-        for e, (a, b) in enumerate(edges):
-            row = []
-            for t, sides in enumerate(tri.triangle_edges):
-                if a in corners[t] or b in corners[t]:
-                    row.append(_ZERO)
-                else:
-                    f, g, h = sides
-                    row.append(
-                        ratio_min(
-                            segment_segment(e, f),
-                            ratio_min(segment_segment(e, g), segment_segment(e, h)),
-                        )
-                    )
-            edge_triangle.append(row)
+        edge_triangle = _edge_triangle_distances(tri)
         self._edge_triangle = edge_triangle
 
         values: list[Ratio] = [_ZERO] * (m * m)
@@ -295,7 +303,7 @@ class FreeSpaceCover:
         for t, (a, b, c) in enumerate(tri.triangles):
             for v in (a, b, c):
                 self._vertex_triangle.setdefault(v, t)
-        self._edge_ids = {pair: e for e, pair in enumerate(edges)}
+        self._edge_ids = {pair: e for e, pair in enumerate(tri.edges)}
 
     def piece(self, i: int, j: int) -> int:
         """The id of the unordered piece ``{T_i, T_j}``."""

@@ -51,7 +51,7 @@ try:
 except ImportError as error:  # pragma: no cover - exercised only without hypothesis
     raise ImportError("exactcap.fuzz needs hypothesis: pip install 'exactcap[fuzz]'") from error
 
-from exactcap import strategies
+from exactcap.robustness import strategies
 
 __all__ = [
     "FAMILIES",
