@@ -136,7 +136,7 @@ def check_disc(
     exact_items = _items(exact)
     twin_items = _items(twin) if twin is not None else {}
     shaky_boundary = ("grown boundary",) in uncertified_scopes
-    for key in sorted(set(exact_items) | set(twin_items), key=repr):
+    for key in sorted(set(exact_items) | set(twin_items), key=_sort_key):
         report.grasps.append(
             _judge(key, exact_items.get(key), twin_items.get(key), exact, twin, flips,
                    uncertified_scopes, shaky_boundary, failure)
@@ -172,6 +172,14 @@ def _items(analysis: DiscAnalysis) -> dict[tuple[object, ...], Item]:
         scope = ("type 5", *features) if other.type == 5 else ("pieces", *features)
         found[(other.type, "squeezing", frozenset(features))] = (other, scope)
     return found
+
+
+def _sort_key(key: tuple[object, ...]) -> str:
+    """A deterministic order of item keys: a ``frozenset``'s repr follows the hash seed, so
+    its members are written sorted instead."""
+    return repr(
+        tuple(sorted(map(repr, part)) if isinstance(part, frozenset) else part for part in key)
+    )
 
 
 def _flips(exact: list[ExactDecision], twin: list[Decision]) -> dict[tuple[object, ...], Flip]:

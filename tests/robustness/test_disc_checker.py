@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import subprocess
+import sys
 from fractions import Fraction
 from pathlib import Path
 
@@ -150,3 +153,19 @@ def test_sqrt_bound_covers_propagated_error() -> None:
     error = abs(sympy.Rational(Fraction(root.value)) - sympy.sqrt(sympy.Rational(1, 10)))
     assert error.evalf(30) > 1e-7
     assert (error - sympy.Rational(Fraction(root.bound))).evalf(60) <= 0
+
+
+def test_report_order_does_not_depend_on_the_hash_seed() -> None:
+    """The dovetail at r = 1/10 has type-3 and type-5 rows whose keys hold frozensets; the
+    report used to list them in the order of their reprs, which follows PYTHONHASHSEED."""
+    outputs = set()
+    for seed in ("0", "1", "2", "3"):
+        done = subprocess.run(
+            [sys.executable, "-m", "exactcap.cli", "check", str(EXAMPLES / "dovetail.json"),
+             "--radius", "1/10"],
+            capture_output=True, text=True, check=False,
+            env={**os.environ, "PYTHONHASHSEED": seed},
+        )  # fmt: skip
+        assert done.returncode in (0, 1), done.stderr
+        outputs.add(done.stdout)
+    assert len(outputs) == 1
