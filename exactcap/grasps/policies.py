@@ -246,8 +246,10 @@ class ExactPolicy:
         part = _subset(decision, rest)
         part_flags = _subset(all_flags, rest)
         with np.errstate(all="ignore"):
-            exact = np.atleast_1d(exactly_evaluated_of(part)) & np.atleast_1d(
-                flags_exact(part_flags, part)
+            # A decision on fixed features only (an edge's own length) evaluates to scalars.
+            exact = np.broadcast_to(
+                np.asarray(exactly_evaluated_of(part)) & np.asarray(flags_exact(part_flags, part)),
+                rest.shape,
             )
         signs[rest[exact]] = np.sign(values[rest[exact]])
         self.stats.exact_float += int(np.count_nonzero(exact))

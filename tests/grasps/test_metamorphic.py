@@ -153,3 +153,12 @@ def test_reversed_notched_rectangle_reports_same_grasp_in_reversed_indices() -> 
         and (forward.interval.lo_squared, forward.interval.hi_squared)
         == (backward.interval.lo_squared, backward.interval.hi_squared)
     )
+
+
+@settings(max_examples=25, deadline=None)
+@given(polygons, st.sampled_from([2**4000 + 12345, Fraction(3, 2**3000 + 7), Fraction(2**1100)]))
+def test_scalings_beyond_the_double_range(vertices: list[Point], factor: Fraction) -> None:
+    """Coordinates whose doubles overflow (or underflow to 0): no float filter certifies
+    anything, every decision falls back to exact integers, and the answers only scale. A
+    decision on fixed features (an edge's own length) once broke the exact-float stage here."""
+    check(vertices, scaling(Fraction(factor)))
