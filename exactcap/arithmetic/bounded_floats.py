@@ -70,7 +70,7 @@ class FloatContext(Scoped):
         try:
             nearest = exact.numerator / exact.denominator
         except OverflowError:
-            return BoundedFloat(self, math.copysign(math.inf, exact), math.inf)
+            return BoundedFloat(self, math.inf if exact > 0 else -math.inf, math.inf)
         error = abs(Fraction(nearest) - exact)
         bound = 0.0 if error == 0 else math.nextafter(float(error), math.inf)
         return BoundedFloat(self, nearest, bound)

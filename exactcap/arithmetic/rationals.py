@@ -38,6 +38,7 @@ __all__ = [
     "format_point",
     "format_rational",
     "from_float",
+    "integer_text",
     "parse_rational_text",
     "to_rational",
 ]
@@ -131,7 +132,7 @@ def to_rational(value: object) -> Fraction:
             f"{value!r} is a float, which is not exact; give the number as a string such as "
             "'0.1', or convert explicitly with exactcap.from_float()"
         )
-    raise NumberError(f"{value!r} of type {type(value).__name__} is not a number")
+    raise NumberError(f"{value!r} (a {type(value).__name__}) is not a number")
 
 
 def from_float(value: float, mode: Literal["binary", "shortest"] = "binary") -> Fraction:
@@ -154,12 +155,32 @@ def from_float(value: float, mode: Literal["binary", "shortest"] = "binary") -> 
     raise ValueError(f"mode must be 'binary' or 'shortest', not {mode!r}")
 
 
+#: Integers below this many bits are converted by ``str``: under CPython's 4300-digit limit.
+_STR_BITS = 13_000
+
+
+def integer_text(value: int) -> str:
+    """The decimal digits of an int of any size.
+
+    CPython's ``str`` refuses integers above 4300 digits (a guard against its quadratic
+    conversion); exact results of inputs within :mod:`exactcap.inputs.limits` can be longer
+    (products of 16384-bit frame integers), so longer ones go through gmpy2, whose
+    conversion is subquadratic and unlimited.
+    """
+    if value.bit_length() < _STR_BITS:
+        return str(value)
+    import gmpy2
+
+    return str(gmpy2.mpz(value).digits(10))
+
+
 def format_rational(value: Fraction | int) -> str:
-    """The exact text of a rational: ``"26"``, ``"-7"``, ``"169/4"`` (lowest terms)."""
+    """The exact text of a rational: ``"26"``, ``"-7"``, ``"169/4"`` (lowest terms), of any
+    size (:func:`integer_text`)."""
     value = Fraction(value)
     if value.denominator == 1:
-        return str(value.numerator)
-    return f"{value.numerator}/{value.denominator}"
+        return integer_text(value.numerator)
+    return f"{integer_text(value.numerator)}/{integer_text(value.denominator)}"
 
 
 def format_point(x: Fraction, y: Fraction) -> str:

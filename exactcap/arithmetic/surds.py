@@ -43,7 +43,7 @@ from gmpy2 import mpq
 
 from exactcap.arithmetic.ordering import Scoped, SignOrdered, decision_site
 from exactcap.arithmetic.radicals import nearest_float
-from exactcap.arithmetic.rationals import format_rational
+from exactcap.arithmetic.rationals import format_rational, integer_text
 
 __all__ = [
     "ExactDecision",
@@ -140,7 +140,7 @@ class SqrtTower(Scoped):
         key = ("int", inside)
         index = self._keys.get(key)
         if index is None:
-            index = self._new_symbol(key, self(inside), f"sqrt({inside})")
+            index = self._new_symbol(key, self(inside), f"sqrt({integer_text(inside)})")
         return Surd(self, {(index,): coefficient})
 
     def _denest(self, element: Surd) -> Surd | None:
@@ -543,11 +543,12 @@ def _format_terms(tower: SqrtTower, terms: Terms) -> str:
         if not monomial:
             text = format_rational(magnitude)
         elif magnitude.denominator == 1:
-            text = names if magnitude == 1 else f"{magnitude.numerator}*{names}"
+            text = names if magnitude == 1 else f"{integer_text(magnitude.numerator)}*{names}"
         elif magnitude.numerator == 1:
-            text = f"{names}/{magnitude.denominator}"
+            text = f"{names}/{integer_text(magnitude.denominator)}"
         else:
-            text = f"{magnitude.numerator}*{names}/{magnitude.denominator}"
+            numerator, denominator = (integer_text(part) for part in magnitude.as_integer_ratio())
+            text = f"{numerator}*{names}/{denominator}"
         negative = coefficient < 0
         if not parts:
             parts.append(f"-{text}" if negative else text)

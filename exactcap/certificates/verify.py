@@ -23,6 +23,7 @@ from fractions import Fraction
 from typing import Any
 
 FORMAT = 1
+MAX_BYTES = 256 * 1024 * 1024
 Point = tuple[Fraction, Fraction]
 Feature = tuple[str, int]
 
@@ -31,20 +32,51 @@ class VerificationError(Exception):
     """The certificate does not verify; the message says where."""
 
 
+#: Digits ``int()`` and ``str()`` convert at once: CPython refuses more than 4300.
+CHUNK = 4000
+
+
+def integer(digits: str) -> int:
+    """``int(digits)`` of any length, by halves (exact coordinates within the input limits
+    give products longer than CPython's 4300-digit ``int()``)."""
+    if len(digits) <= CHUNK:
+        return int(digits)
+    half = len(digits) // 2
+    return integer(digits[:-half]) * int(10**half) + integer(digits[-half:])
+
+
+def decimal(n: int) -> str:
+    """``str(n)`` of any length, by halves."""
+    if n < 0:
+        return "-" + decimal(-n)
+    if n.bit_length() < 3 * CHUNK:  # below 10**3612: one str() call
+        return str(n)
+    half = n.bit_length() * 3 // 20  # about half the digits
+    high, low = divmod(n, 10**half)
+    return decimal(high) + decimal(low).zfill(half)
+
+
 def q(text: object) -> Fraction:
     """An exact number recorded as a string (integer or p/q)."""
     if not isinstance(text, str):
         raise VerificationError(f"expected an exact number as a string, got {text!r}")
     try:
-        return Fraction(text)
+        if len(text) <= CHUNK:
+            return Fraction(text)
+        sign, digits = ("-", text[1:]) if text.startswith("-") else ("", text)
+        numerator, _, denominator = digits.partition("/")
+        if not (numerator.isdigit() and (denominator.isdigit() or not denominator)):
+            raise ValueError(text)
+        value = Fraction(integer(numerator), integer(denominator or "1"))
+        return -value if sign else value
     except (ValueError, ZeroDivisionError):
-        raise VerificationError(f"{text!r} is not an exact number") from None
+        raise VerificationError(f"{text[:40]!r} is not an exact number") from None
 
 
 def text(value: Fraction) -> str:
-    return (
-        str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
-    )
+    if value.denominator == 1:
+        return decimal(value.numerator)
+    return f"{decimal(value.numerator)}/{decimal(value.denominator)}"
 
 
 def cross(p: Point, r: Point) -> Fraction:
@@ -382,11 +414,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     if len(args) != 1:
         print("usage: python -m exactcap.verify CERT.json", file=sys.stderr)
         return 2
-    try:
+    try:  # at most 256 MiB: a certificate's size is bounded by the polygon's limits
         with open(args[0], "rb") as handle:
-            certificate = json.loads(handle.read().decode("utf-8"))
-    except (OSError, ValueError) as error:
-        print(f"exactcap verify: error: {args[0]}: cannot read: {error}", file=sys.stderr)
+            data = handle.read(MAX_BYTES + 1)
+        if len(data) > MAX_BYTES:
+            raise ValueError(f"larger than {MAX_BYTES} bytes")
+        certificate = json.loads(data.decode("utf-8"))
+    except (OSError, ValueError, RecursionError) as error:
+        reason = getattr(error, "strerror", None) or error or "nested too deeply"
+        print(f"exactcap verify: error: {args[0]}: cannot read: {reason}", file=sys.stderr)
         return 2
     try:
         print(verify(certificate))

@@ -218,7 +218,8 @@ def test_verifier_is_independent() -> None:
         "fractions",
         "typing",
     }
-    assert len(source.splitlines()) <= 420  # "a few hundred lines at most"
+    # "a few hundred lines at most": 440 since it converts numbers beyond 4300 digits itself
+    assert len(source.splitlines()) <= 440
 
 
 def test_schemas_describe_the_files() -> None:
