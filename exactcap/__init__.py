@@ -44,7 +44,14 @@ from exactcap.arithmetic.surds import SqrtTower, Surd
 from exactcap.cages.analysis import GlobalResults, global_results
 from exactcap.discs.grasps import DiscAnalysis, analyse_disc
 from exactcap.discs.grown import GrownBoundary, grow
-from exactcap.errors import ExactcapError, InputError, InvariantError, NumberError, PolygonError
+from exactcap.errors import (
+    ExactcapError,
+    InputError,
+    InvariantError,
+    NumberError,
+    OutputError,
+    PolygonError,
+)
 from exactcap.geometry.polygon import Orientation, Polygon
 from exactcap.grasps.analysis import Analysis, analyse
 from exactcap.grasps.equilibrium import GraspKind
@@ -68,6 +75,7 @@ __all__ = [
     "InvariantError",
     "NumberError",
     "Orientation",
+    "OutputError",
     "Polygon",
     "PolygonError",
     "SqrtTower",

@@ -1,8 +1,9 @@
 """Exception hierarchy of exactcap.
 
-Every error a user can cause by bad input is an :class:`InputError`; its message is one
-line that names the problem and where it is, so the command-line tool can print it as
-is and exit with status 2. Anything else that escapes is a bug in exactcap.
+Every error a user can cause by bad input, or by an output path exactcap cannot write, is
+an :class:`InputError`; its message is one line that names the problem and where it is,
+so the command-line tool can print it as is and exit with status 2. Anything else that
+escapes is a bug in exactcap (exit status 3).
 """
 
 from __future__ import annotations
@@ -19,6 +20,17 @@ class InputError(ExactcapError, ValueError):
     a JSON path), in the user's own indices.
     """
 
+    def at(self, where: str) -> InputError:
+        """The same error (same class, same attributes), its message prefixed by a place
+        such as a file's path; unchanged if it already starts with it."""
+        message = str(self)
+        if message.startswith(f"{where}: "):
+            return self
+        error = type(self).__new__(type(self))
+        error.__dict__.update(self.__dict__)
+        error.args = (f"{where}: {message}",)
+        return error
+
 
 class NumberError(InputError):
     """A value that is not an exact rational number in a form exactcap accepts."""
@@ -26,6 +38,11 @@ class NumberError(InputError):
 
 class PolygonError(InputError):
     """A vertex list that is not a valid simple polygon."""
+
+
+class OutputError(InputError):
+    """An output path exactcap cannot write: a missing folder, no permission, a full disk,
+    a device or a folder where a file was expected. Nothing is left half written."""
 
 
 class InvariantError(ExactcapError, AssertionError):

@@ -51,7 +51,8 @@ from exactcap._version import __version__
 from exactcap.arithmetic.rationals import format_rational, to_rational
 from exactcap.errors import InputError, NumberError
 from exactcap.geometry.polygon import Orientation, Polygon
-from exactcap.inputs.exact_json import json_integer
+from exactcap.inputs.exact_json import json_integer, json_number
+from exactcap.inputs.limits import DEFAULT_LIMITS
 
 __all__ = ["canonical_polygon_hash", "certify", "content_hash", "parse_claims"]
 
@@ -142,10 +143,13 @@ def _feature(raw: Any, where: str) -> tuple[str, int]:
 
 
 def _exact(raw: Any, where: str) -> Fraction:
+    """An exact number of the grasp list, within the size limit of a coordinate."""
     try:
-        return to_rational(raw)
+        value = to_rational(json_number(raw))
     except NumberError as error:
         raise InputError(f"{where}: {error}") from None
+    DEFAULT_LIMITS.check_number(value, where)
+    return value
 
 
 def parse_claims(document: Any) -> tuple[list[dict[str, Any]], Fraction | None]:

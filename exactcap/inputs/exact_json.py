@@ -12,10 +12,22 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from exactcap.errors import InputError
+from exactcap.errors import InputError, NumberError
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 
-__all__ = ["JsonNumber", "json_integer", "parse_json"]
+__all__ = ["JsonNumber", "JsonSyntaxError", "json_integer", "json_number", "parse_json"]
+
+
+class JsonSyntaxError(InputError):
+    """Text that is not JSON; ``line``, ``column`` and ``reason`` say where and why."""
+
+    def __init__(self, line: int, column: int, reason: str) -> None:
+        super().__init__(f"invalid JSON at line {line} column {column}: {reason}")
+        self.line, self.column, self.reason = line, column, reason
+
+    def in_one_line(self) -> str:
+        """The message for text that is one line of a JSON Lines file (no line number)."""
+        return f"invalid JSON at column {self.column}: {self.reason}"
 
 
 class JsonNumber(str):
@@ -54,9 +66,7 @@ def parse_json(text: str, limits: Limits = DEFAULT_LIMITS) -> Any:
             object_pairs_hook=_unique_keys,
         )
     except json.JSONDecodeError as error:
-        raise InputError(
-            f"invalid JSON at line {error.lineno} column {error.colno}: {error.msg}"
-        ) from None
+        raise JsonSyntaxError(error.lineno, error.colno, error.msg) from None
     except RecursionError:
         raise InputError("invalid JSON: nested too deeply") from None
 
@@ -68,3 +78,19 @@ def json_integer(value: Any, where: str) -> int:
     if isinstance(value, int) and not isinstance(value, bool):
         return value  # a document built in Python
     raise InputError(f"{where}: expected an integer, got {value!r}")
+
+
+#: How a JSON value that is not a number reads in a message, by its Python type.
+_JSON_TYPES = {type(None): "null", list: "a list", dict: "an object"}
+
+
+def json_number(raw: Any) -> Any:
+    """``raw`` unchanged if it can be a number; a JSON ``null``, list or object is refused
+    in JSON's words (``null is not a number``), with the forms a coordinate may take."""
+    kind = _JSON_TYPES.get(type(raw))
+    if kind is None:
+        return raw
+    raise NumberError(
+        f"{kind} is not a number (give an integer, a decimal such as 0.1 or "
+        "'2.5e-3', or a fraction such as '1/3')"
+    )

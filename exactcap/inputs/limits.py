@@ -13,7 +13,9 @@ machine, and nothing that could exhaust it:
 * vertex count (100 000);
 * bits of each coordinate's numerator and denominator (4096), and of the common
   denominator of all coordinates (16384), which bounds every integer the exact
-  predicates multiply.
+  predicates multiply;
+* every other number a user gives (a radius, a tolerance, an opening in a grasp list) has
+  the same bound as a coordinate (:meth:`Limits.check_number`).
 """
 
 from __future__ import annotations
@@ -65,10 +67,15 @@ class Limits:
             raise InputError(f"{count} vertices exceed the limit of {self.max_vertices}")
 
     def check_coordinate(self, value: Fraction, where: str) -> None:
+        self.check_number(value, where, "a coordinate")
+
+    def check_number(self, value: Fraction, where: str, what: str = "a number") -> None:
+        """Refuse a rational whose numerator or denominator has more bits than a coordinate
+        may (``where`` names it in the message, ``what`` says what it is)."""
         bits = max(value.numerator.bit_length(), value.denominator.bit_length())
         if bits > self.max_coordinate_bits:
             raise InputError(
-                f"{where}: a coordinate of {bits} bits exceeds the limit of "
+                f"{where}: {what} of {bits} bits exceeds the limit of "
                 f"{self.max_coordinate_bits} bits"
             )
 

@@ -16,6 +16,7 @@ polygon's validation.
 from __future__ import annotations
 
 import math
+import os
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -23,10 +24,16 @@ from typing import Any
 from exactcap.arithmetic.rationals import to_rational
 from exactcap.errors import InputError, NumberError, PolygonError
 from exactcap.geometry.polygon import Polygon
-from exactcap.inputs.exact_json import JsonNumber, parse_json
+from exactcap.inputs.exact_json import JsonNumber, json_number, parse_json
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 
-__all__ = ["load_polygon", "polygon_from_document"]
+__all__ = [
+    "decode_text",
+    "load_polygon",
+    "polygon_from_bytes",
+    "polygon_from_document",
+    "read_input",
+]
 
 
 def polygon_from_document(
@@ -73,7 +80,7 @@ def _checked_vertices(vertices: list[Any], limits: Limits) -> list[tuple[Fractio
         pair = []
         for axis, raw in zip("xy", vertex, strict=True):
             try:
-                value = to_rational(raw)
+                value = to_rational(json_number(raw))
             except NumberError as error:
                 raise NumberError(f"vertex {index}: {axis}: {error}") from None
             limits.check_coordinate(value, f"vertex {index}: {axis}")
@@ -84,29 +91,58 @@ def _checked_vertices(vertices: list[Any], limits: Limits) -> list[tuple[Fractio
     return checked
 
 
-def load_polygon(
-    path: str | Path, *, merge_collinear: bool = False, limits: Limits = DEFAULT_LIMITS
-) -> Polygon:
-    """Read and validate a polygon file. Errors are :class:`InputError` prefixed by the path."""
+def read_input(path: str | Path, limits: Limits = DEFAULT_LIMITS) -> bytes:
+    """The bytes of an input file, refused beyond ``limits.max_file_bytes`` before reading
+    (and never more than that read, whatever the file claims to be: a device, a pipe).
+    Errors are :class:`InputError` prefixed by the path. O(size)."""
     path = Path(path)
     try:
-        limits.check_size(path.stat().st_size)
+        with path.open("rb") as handle:
+            limits.check_size(os.fstat(handle.fileno()).st_size)
+            data = handle.read(limits.max_file_bytes + 1)
+    except IsADirectoryError:
+        raise InputError(f"{path}: is a folder, not a file") from None
     except OSError as error:
         raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
     except InputError as error:
         raise InputError(f"{path}: {error}") from None
     try:
-        data = path.read_bytes()
-    except OSError as error:
-        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
+        limits.check_size(len(data))
+    except InputError as error:
+        raise InputError(f"{path}: {error}") from None
+    return data
+
+
+def decode_text(data: bytes, where: str) -> str:
+    """UTF-8 text of an input's bytes; a one-line error naming the byte otherwise."""
     try:
-        text = data.decode("utf-8")
+        return data.decode("utf-8")
     except UnicodeDecodeError as error:
-        raise InputError(f"{path}: not UTF-8 text (byte {error.start})") from None
+        raise InputError(f"{where}: not UTF-8 text (byte {error.start})") from None
+
+
+def polygon_from_bytes(
+    data: bytes,
+    path: str | Path,
+    *,
+    merge_collinear: bool = False,
+    limits: Limits = DEFAULT_LIMITS,
+) -> Polygon:
+    """The polygon of a file's bytes (named ``path`` in messages and by default)."""
+    path = Path(path)
+    text = decode_text(data, str(path))
     try:
         document = parse_json(text, limits)
         return polygon_from_document(
             document, merge_collinear=merge_collinear, default_name=path.stem, limits=limits
         )
     except InputError as error:
-        raise type(error)(f"{path}: {error}") from None
+        raise error.at(str(path)) from None
+
+
+def load_polygon(
+    path: str | Path, *, merge_collinear: bool = False, limits: Limits = DEFAULT_LIMITS
+) -> Polygon:
+    """Read and validate a polygon file. Errors are :class:`InputError` prefixed by the path."""
+    data = read_input(path, limits)
+    return polygon_from_bytes(data, path, merge_collinear=merge_collinear, limits=limits)
