@@ -19,7 +19,7 @@ The rule, documented and deterministic:
    start again from 2.
 
 Fonts come from matplotlib's own data (no download); parsing uses fontTools. Both are in
-the ``plot`` extra (``pip install 'exactcap[plot]'``).
+the ``plot`` extra (``pip install '.[plot]'``).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ from typing import Any
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.errors import InputError, PolygonError
 from exactcap.geometry.polygon import Polygon
+from exactcap.reports.files import write_atomically
 
 __all__ = [
     "GALLERY",
@@ -194,7 +195,8 @@ def glyph_polygon(character: str, font_path: Path | None = None) -> Polygon:
 
 
 def write_gallery(folder: str | Path, characters: Iterable[str] = GALLERY) -> list[Path]:
-    """Write ``glyph-<char>.json`` polygon files (exact strings) for the characters."""
+    """Write ``glyph-<char>.json`` polygon files (exact strings) for the characters, each
+    atomically (:func:`~exactcap.reports.files.write_atomically`)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
@@ -205,7 +207,7 @@ def write_gallery(folder: str | Path, characters: Iterable[str] = GALLERY) -> li
             "vertices": [[format_rational(x), format_rational(y)] for x, y in polygon.vertices],
         }
         path = folder / f"glyph-{character}.json"
-        path.write_text(json.dumps(document, separators=(",", ":")) + "\n")
+        write_atomically(path, json.dumps(document, separators=(",", ":")) + "\n")
         written.append(path)
     return written
 

@@ -12,7 +12,7 @@ Colours tell grasp types apart (:data:`TYPE_COLOURS`) or, in :func:`plot_check`,
 checker's verdicts (:data:`VERDICT_COLOURS`). Floats appear only here, for drawing: every
 coordinate drawn is the correctly rounded double of an exact result, and ``D*`` is the
 correctly rounded square root of the exact ``D*^2``. Needs matplotlib
-(``pip install 'exactcap[plot]'``). Figures written to a file are bare matplotlib
+(``pip install '.[plot]'``). Figures written to a file are bare matplotlib
 ``Figure`` objects, so no display and no pyplot state is involved; without a path the figure
 is a pyplot one, for notebooks and interactive use.
 

@@ -6,4 +6,5 @@
 - :mod:`~exactcap.reports.discs`: a disc-finger analysis.
 - :mod:`~exactcap.reports.twin`: the float twin's analysis.
 - :mod:`~exactcap.reports.check` and :mod:`~exactcap.reports.disc_check`: the checkers.
+- :mod:`~exactcap.reports.files`: files written whole or not at all, never over an input.
 """

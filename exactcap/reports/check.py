@@ -9,6 +9,7 @@ from typing import Any
 from exactcap._version import __version__
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.grasps.model import EdgeFeature, Feature, features_label
+from exactcap.reports.formatting import printable
 from exactcap.robustness.checker import CheckReport
 from exactcap.robustness.decision_records import DecisionRecord
 from exactcap.robustness.verdicts import GraspCheck
@@ -59,7 +60,10 @@ def _input_note(report: CheckReport) -> str:
 def render_check(report: CheckReport) -> str:
     """The text report of ``exactcap check``."""
     polygon = report.polygon
-    lines = [f"{polygon.name or 'polygon'}: {len(polygon)} vertices", _input_note(report)]
+    lines = [
+        f"{printable(polygon.name or 'polygon')}: {len(polygon)} vertices",
+        _input_note(report),
+    ]
     if report.eps:
         lines.append(f"The twin ran with eps = {report.eps!r}.")
     both = [g for g in report.grasps if g.found_by == "both"]

@@ -11,6 +11,7 @@ from typing import Any
 
 from exactcap._version import __version__
 from exactcap.arithmetic.rationals import format_rational
+from exactcap.reports.formatting import printable
 from exactcap.robustness.disc_checker import DiscCheckReport, Flip, scope_text
 
 __all__ = ["disc_check_document", "render_disc_check"]
@@ -18,7 +19,7 @@ __all__ = ["disc_check_document", "render_disc_check"]
 
 def render_disc_check(report: DiscCheckReport, max_listed: int = 20) -> str:
     """The text report of :func:`check_disc` (at most ``max_listed`` undecided decisions)."""
-    name = report.name or "polygon"
+    name = printable(report.name or "polygon")
     lines = [
         f"{name}, disc fingers of radius {format_rational(report.radius)}: the float twin runs the "
         "same algorithm in float64 on the nearest doubles of the input",

@@ -13,7 +13,7 @@ from exactcap._version import __version__
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.arithmetic.surds import Surd, SurdPoint
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
-from exactcap.reports.formatting import polygon_summary
+from exactcap.reports.formatting import polygon_summary, printable
 
 __all__ = ["disc_document", "render_disc_report"]
 
@@ -51,7 +51,7 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     boundary = analysis.boundary
     polygon = boundary.polygon
     reflex = [c for c in boundary.corners if c.reflex]
-    name = polygon.name or "polygon"
+    name = printable(polygon.name or "polygon")
     lines = [
         f"{name}: {len(polygon)} vertices, "
         f"disc fingers of radius {format_rational(analysis.radius)}",

@@ -25,9 +25,29 @@ __all__ = [
     "feature_document",
     "point_document",
     "polygon_summary",
+    "printable",
     "short_float",
     "text_table",
 ]
+
+
+def printable(text: str) -> str:
+    """User text (a polygon's name, a claim's id, a file name) made safe for a terminal.
+
+    Control characters (C0, DEL, C1: escape sequences, a newline, a NUL) and the Unicode
+    bidirectional overrides are written as ``\\xNN``/``\\uNNNN`` escapes, so a report
+    line stays one line and nothing a file holds can drive the terminal. O(len(text)).
+    """
+    if text.isprintable():
+        return text
+    return "".join(_escaped(ch) for ch in text)
+
+
+def _escaped(ch: str) -> str:
+    code = ord(ch)
+    if ch.isprintable():
+        return ch
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 def short_float(value: float) -> str:

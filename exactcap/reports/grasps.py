@@ -24,6 +24,7 @@ from exactcap.reports.formatting import (
     feature_document,
     point_document,
     polygon_summary,
+    printable,
     short_float,
     text_table,
 )
@@ -50,7 +51,8 @@ def render_report(analysis: Analysis, global_results: GlobalResults | None = Non
     polygon = analysis.polygon
     reflex = ", ".join(str(i) for i in polygon.reflex_vertices) or "none"
     lines = [
-        f"{polygon.name or 'polygon'}: {len(polygon)} vertices, {polygon.orientation.value}, "
+        f"{printable(polygon.name or 'polygon')}: {len(polygon)} vertices, "
+        f"{polygon.orientation.value}, "
         f"reflex vertices: {reflex}"
     ]
     if polygon.merged_vertices:

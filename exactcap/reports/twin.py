@@ -11,7 +11,7 @@ from typing import Any
 from exactcap._version import __version__
 from exactcap.geometry.polygon import Polygon
 from exactcap.grasps.model import features_label
-from exactcap.reports.formatting import feature_document, short_float, text_table
+from exactcap.reports.formatting import feature_document, printable, short_float, text_table
 
 __all__ = ["float_analysis_document", "render_float_report"]
 
@@ -27,7 +27,7 @@ def render_float_report(analysis: Any, polygon: Any) -> str:
         return f"({p[0]!r}, {p[1]!r})"
 
     lines = [
-        f"{polygon.name or 'polygon'}: {len(polygon)} vertices "
+        f"{printable(polygon.name or 'polygon')}: {len(polygon)} vertices "
         "(float64 twin on the nearest doubles; not exact)",
         "",
     ]
