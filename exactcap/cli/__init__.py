@@ -19,8 +19,9 @@ from collections.abc import Sequence
 
 from exactcap._version import __version__
 from exactcap.cli import analyse, batch, certify, check, fuzz, plot, verify
-from exactcap.cli.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, Parser
+from exactcap.cli.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, Parser
 from exactcap.errors import InputError
+from exactcap.reports.formatting import printable
 
 __all__ = ["main"]
 
@@ -41,22 +42,42 @@ def _parser() -> Parser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
-    arguments = _parser().parse_args(argv)
+    """Run the command line; returns the exit status.
+
+    The one place where an exception becomes an exit status and one line on stderr: bad
+    input or an unwritable output (:class:`~exactcap.errors.InputError`, any
+    :class:`OSError` on a file) exit 2, an interrupt 130, a closed pipe 0; anything else
+    is a bug, exit 3 (``EXACTCAP_DEBUG=1`` shows the traceback).
+    """
+    try:
+        arguments = _parser().parse_args(argv)
+    except SystemExit as stop:  # --help, --version, or a usage error already printed
+        return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
         status: int = arguments.run(arguments)
         return status
     except InputError as error:
-        print(f"exactcap: error: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return _fail(EXIT_BAD_INPUT, f"exactcap: error: {error}")
     except BrokenPipeError:
         return EXIT_OK
+    except OSError as error:  # a file the command reads or writes: the environment's doing
+        where = f"{error.filename}: " if error.filename is not None else ""
+        return _fail(EXIT_BAD_INPUT, f"exactcap: error: {where}{error.strerror or error}")
+    except KeyboardInterrupt:
+        return _fail(EXIT_INTERRUPTED, "exactcap: interrupted")
+    except MemoryError:
+        return _fail(EXIT_BAD_INPUT, "exactcap: error: out of memory (the input is too large)")
     except Exception as error:  # a bug: report it in one line unless debugging
         if os.environ.get("EXACTCAP_DEBUG"):
             raise
-        print(
+        return _fail(
+            EXIT_INTERNAL,
             f"exactcap: internal error: {type(error).__name__}: {error} "
             "(a bug; rerun with EXACTCAP_DEBUG=1 for details)",
-            file=sys.stderr,
         )
-        return EXIT_INTERNAL
+
+
+def _fail(status: int, message: str) -> int:
+    """Print ``message`` as one safe line on stderr; return ``status``."""
+    print(" ".join(printable(message).split()), file=sys.stderr)
+    return status

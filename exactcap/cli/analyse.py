@@ -10,7 +10,14 @@ import argparse
 import sys
 from fractions import Fraction
 
-from exactcap.cli.common import EXIT_OK, Commands, radius_option
+from exactcap.cli.common import (
+    EXIT_OK,
+    Commands,
+    add_polygon_options,
+    add_radius_option,
+    add_stretching_option,
+    limits_of,
+)
 from exactcap.errors import InputError
 from exactcap.geometry.polygon import Polygon
 from exactcap.grasps.analysis import analyse
@@ -33,26 +40,13 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
             "capturing interval (Sudsang et al., Section IV-B). Everything is decided exactly."
         ),
     )
-    analyse_parser.add_argument("polygon", help='polygon file: {"vertices": [[x, y], ...]}')
+    add_polygon_options(analyse_parser, help='polygon file: {"vertices": [[x, y], ...]}')
     analyse_parser.add_argument("--json", action="store_true", help="machine-readable output")
-    analyse_parser.add_argument(
-        "--merge-collinear",
-        action="store_true",
-        help="merge straight (collinear) vertices instead of refusing them",
-    )
-    analyse_parser.add_argument(
-        "--stretching",
-        choices=["immobilizing", "all", "none"],
-        default="immobilizing",
-        help="which stretching grasps to report (default: the immobilizing type 1)",
-    )
-    analyse_parser.add_argument(
-        "--radius",
-        default="0",
-        help=(
-            "finger radius, an exact rational such as 1/10 or 0.25 (default 0: point "
-            "fingers); r > 0 analyses type-1 and type-2 grasps on the grown boundary"
-        ),
+    add_stretching_option(analyse_parser)
+    add_radius_option(
+        analyse_parser,
+        "finger radius, an exact rational such as 1/10 or 0.25 (default 0: point fingers); "
+        "r > 0 analyses the grasps of the grown boundary",
     )
     analyse_parser.add_argument(
         "--global",
@@ -74,10 +68,12 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
 
 def run(arguments: argparse.Namespace) -> int:
     """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
-    radius = radius_option(arguments.radius)
+    radius = arguments.radius
     if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
         raise InputError("--global is for point fingers (--radius 0) and the exact engine")
-    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    polygon = load_polygon(
+        arguments.polygon, merge_collinear=arguments.merge_collinear, limits=limits_of(arguments)
+    )
     if radius > 0:
         return _run_disc(polygon, radius, arguments)
     if arguments.engine == "float":

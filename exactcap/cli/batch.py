@@ -5,7 +5,16 @@ from __future__ import annotations
 import argparse
 import sys
 
-from exactcap.cli.common import EXIT_OK, Commands, radius_option
+from exactcap.cli.common import (
+    EXIT_OK,
+    Commands,
+    add_max_vertices_option,
+    add_radius_option,
+    add_stretching_option,
+    bounded_int,
+    limits_of,
+    seconds,
+)
 from exactcap.errors import InputError
 
 __all__ = ["add_parser", "run"]
@@ -24,44 +33,77 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         ),
     )
     batch_parser.add_argument("input", help="folder of polygon files, or a .jsonl file")
-    batch_parser.add_argument("-o", "--output", required=True, help="JSON Lines output")
-    batch_parser.add_argument("--engine", choices=["process", "dask"], default="process")
-    batch_parser.add_argument("--workers", type=int, help="processes (default: every core)")
+    batch_parser.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        help="JSON Lines output (OUTPUT.partial until the last record is in)",
+    )
+    batch_parser.add_argument(
+        "--executor",
+        choices=["process", "dask"],
+        default=None,
+        help="where the polygons are analysed: a local process pool (default) or Dask",
+    )
+    batch_parser.add_argument(
+        "--engine",
+        choices=["process", "dask"],
+        default=None,
+        help="the old name of --executor (still taken)",
+    )
+    batch_parser.add_argument(
+        "--workers",
+        type=bounded_int(1, 4096),
+        help="processes or Dask workers (default: every core)",
+    )
     batch_parser.add_argument(
         "--scheduler", help="Dask scheduler address (default: a LocalCluster)"
     )
-    batch_parser.add_argument("--merge-collinear", action="store_true")
     batch_parser.add_argument(
-        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+        "--scheduler-timeout",
+        type=seconds,
+        default=10.0,
+        help="seconds to wait for the Dask scheduler to answer (default 10)",
     )
-    batch_parser.add_argument("--max-vertices", type=int, default=100_000)
     batch_parser.add_argument(
-        "--radius", default="0", help="finger radius as for analyse (default 0: point fingers)"
+        "--merge-collinear",
+        action="store_true",
+        help="merge straight (collinear) vertices instead of refusing them",
     )
-    batch_parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None)
+    add_stretching_option(batch_parser)
+    add_max_vertices_option(batch_parser)
+    add_radius_option(batch_parser, "finger radius as for analyse (default 0: point fingers)")
+    batch_parser.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="show a progress bar (default: when stderr is a terminal)",
+    )
     return batch_parser
 
 
 def run(arguments: argparse.Namespace) -> int:
     """Run the batch; print the summary on stderr."""
     from exactcap.batch import BatchOptions, run_batch
-    from exactcap.inputs.limits import Limits
 
-    if arguments.workers is not None and arguments.workers < 1:
-        raise InputError(f"--workers must be at least 1, got {arguments.workers}")
+    if arguments.engine and arguments.executor and arguments.engine != arguments.executor:
+        raise InputError("--engine is the old name of --executor: give one of them")
+    if arguments.scheduler is not None and (arguments.executor or arguments.engine) != "dask":
+        raise InputError("--scheduler is a Dask scheduler: add --executor dask")
     options = BatchOptions(
         merge_collinear=arguments.merge_collinear,
         stretching=arguments.stretching,
-        limits=Limits(max_vertices=arguments.max_vertices),
-        radius=radius_option(arguments.radius),
+        limits=limits_of(arguments),
+        radius=arguments.radius,
     )
     summary = run_batch(
         arguments.input,
         arguments.output,
         options,
-        engine=arguments.engine,
+        executor=arguments.executor or arguments.engine or "process",
         workers=arguments.workers,
         scheduler=arguments.scheduler,
+        scheduler_timeout=arguments.scheduler_timeout,
         progress=arguments.progress,
     )
     print(f"exactcap batch: {summary}", file=sys.stderr)

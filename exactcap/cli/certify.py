@@ -4,10 +4,17 @@ from __future__ import annotations
 
 import argparse
 
-from exactcap.cli.common import EXIT_OK, Commands
+from exactcap.cli.common import (
+    EXIT_OK,
+    Commands,
+    add_max_vertices_option,
+    exact_number,
+    limits_of,
+)
 from exactcap.errors import InputError
-from exactcap.inputs.polygon_files import load_polygon
-from exactcap.reports.formatting import dumps
+from exactcap.inputs.polygon_files import decode_text, polygon_from_bytes, read_input
+from exactcap.reports.files import check_writable_target, refuse_inputs, write_atomically
+from exactcap.reports.formatting import dumps, printable
 
 __all__ = ["add_parser", "run"]
 
@@ -30,51 +37,56 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
     certify_parser.add_argument("-o", "--output", required=True, help="certificate file to write")
     certify_parser.add_argument(
         "--tolerance",
+        type=exact_number("--tolerance"),
         help="absolute tolerance for matching finger coordinates (exact number; default "
         "1e-9 times the bounding-box diagonal)",
     )
+    add_max_vertices_option(certify_parser)
     return certify_parser
 
 
 def run(arguments: argparse.Namespace) -> int:
-    """Certify the claims, write the certificate, print each verdict."""
-    import hashlib
-    from pathlib import Path
+    """Certify the claims, write the certificate atomically, print each verdict.
 
-    from exactcap.arithmetic.rationals import to_rational
+    The output may not be one of the inputs; the inputs are read once, and the bytes
+    hashed into the certificate are the bytes parsed.
+    """
+    import hashlib
+
     from exactcap.certificates.certify import certify, parse_claims
     from exactcap.inputs.exact_json import parse_json
 
-    polygon = load_polygon(arguments.polygon)
-    path = Path(arguments.grasps)
+    refuse_inputs(arguments.output, [arguments.polygon, arguments.grasps], "certificate")
+    check_writable_target(arguments.output)
+    limits = limits_of(arguments)
+    polygon_bytes = read_input(arguments.polygon, limits)
+    polygon = polygon_from_bytes(polygon_bytes, arguments.polygon, limits=limits)
+    grasps_bytes = read_input(arguments.grasps)
+    where = arguments.grasps
     try:
-        grasps_bytes = path.read_bytes()
-        polygon_bytes = Path(arguments.polygon).read_bytes()
-    except OSError as error:
-        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
-    try:
-        claims, tolerance = parse_claims(parse_json(grasps_bytes.decode("utf-8")))
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not UTF-8 text") from None
+        claims, tolerance = parse_claims(parse_json(decode_text(grasps_bytes, where)))
+        if not claims:
+            raise InputError("the grasp list claims nothing: there is nothing to certify")
+        if arguments.tolerance is not None:
+            tolerance = arguments.tolerance
+        certificate = certify(
+            polygon,
+            claims,
+            polygon_sha256=hashlib.sha256(polygon_bytes).hexdigest(),
+            grasps_sha256=hashlib.sha256(grasps_bytes).hexdigest(),
+            tolerance=tolerance,
+        )
     except InputError as error:
-        raise InputError(f"{path}: {error}") from None
-    if arguments.tolerance is not None:
-        tolerance = to_rational(arguments.tolerance)
-    certificate = certify(
-        polygon,
-        claims,
-        polygon_sha256=hashlib.sha256(polygon_bytes).hexdigest(),
-        grasps_sha256=hashlib.sha256(grasps_bytes).hexdigest(),
-        tolerance=tolerance,
-    )
-    try:
-        Path(arguments.output).write_text(dumps(certificate))
-    except OSError as error:
-        raise InputError(f"{arguments.output}: cannot write: {error.strerror or error}") from None
+        raise error.at(where) from None
+    write_atomically(arguments.output, dumps(certificate))
     for entry in certificate["claims"]:
         label = f"claim {entry['index']}" + (f" ({entry['id']})" if entry["id"] else "")
         reasons = "; ".join(entry["reasons"])
-        print(f"{label}: {entry['verdict']}" + (f": {reasons}" if reasons else ""))
+        print(printable(f"{label}: {entry['verdict']}" + (f": {reasons}" if reasons else "")))
     summary = certificate["summary"]
-    print(f"{summary['hold']} of {summary['claims']} claims hold; certificate: {arguments.output}")
+    print(
+        printable(
+            f"{summary['hold']} of {summary['claims']} claims hold; certificate: {arguments.output}"
+        )
+    )
     return EXIT_OK if summary["fail"] == 0 else 1

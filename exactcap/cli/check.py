@@ -5,7 +5,14 @@ from __future__ import annotations
 import argparse
 import sys
 
-from exactcap.cli.common import Commands, radius_option
+from exactcap.cli.common import (
+    Commands,
+    add_polygon_options,
+    add_radius_option,
+    add_stretching_option,
+    bounded_int,
+    limits_of,
+)
 from exactcap.errors import InputError
 from exactcap.inputs.polygon_files import load_polygon
 from exactcap.reports.formatting import dumps
@@ -25,22 +32,20 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
             "or wrong. Exit status 0 when every float decision is certified, 1 otherwise."
         ),
     )
-    check_parser.add_argument("polygon", help="polygon file")
+    add_polygon_options(check_parser)
     check_parser.add_argument("--json", action="store_true", help="machine-readable output")
     check_parser.add_argument(
         "--eps", type=float, default=0.0, help="the twin's tolerance for strict tests (default 0)"
     )
-    check_parser.add_argument("--merge-collinear", action="store_true")
+    add_stretching_option(check_parser)
     check_parser.add_argument(
-        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
+        "--max-listed",
+        type=bounded_int(0, 1_000_000),
+        default=20,
+        help="how many uncertified candidates to list in text (default 20)",
     )
-    check_parser.add_argument(
-        "--max-listed", type=int, default=20, help="how many uncertified candidates to list"
-    )
-    check_parser.add_argument(
-        "--radius",
-        default="0",
-        help="finger radius (exact rational, default 0); r > 0 checks the disc-finger twin",
+    add_radius_option(
+        check_parser, "finger radius (exact rational, default 0); r > 0 checks the disc-finger twin"
     )
     return check_parser
 
@@ -52,8 +57,10 @@ def run(arguments: argparse.Namespace) -> int:
 
     if not (arguments.eps >= 0 and arguments.eps != float("inf")):
         raise InputError(f"--eps must be a finite number >= 0, got {arguments.eps}")
-    radius = radius_option(arguments.radius)
-    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    radius = arguments.radius
+    polygon = load_polygon(
+        arguments.polygon, merge_collinear=arguments.merge_collinear, limits=limits_of(arguments)
+    )
     if radius > 0:
         from exactcap.reports.disc_check import disc_check_document, render_disc_check
         from exactcap.robustness.disc_checker import check_disc

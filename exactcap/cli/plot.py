@@ -3,13 +3,23 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
-from exactcap.cli.common import EXIT_OK, Commands, radius_option, type_list
+from exactcap.cli.common import (
+    EXIT_OK,
+    Commands,
+    add_polygon_options,
+    add_radius_option,
+    add_stretching_option,
+    bounded_int,
+    limits_of,
+    type_list,
+)
 from exactcap.errors import InputError
 from exactcap.grasps.analysis import analyse
 from exactcap.inputs.polygon_files import load_polygon
+from exactcap.reports.files import check_writable_target, refuse_inputs, write_atomically
+from exactcap.reports.formatting import printable
 
 __all__ = ["add_parser", "run"]
 
@@ -26,7 +36,7 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
             "verdicts with --colour-by verdict."
         ),
     )
-    plot_parser.add_argument("polygon", help="polygon file")
+    add_polygon_options(plot_parser)
     plot_parser.add_argument("-o", "--output", required=True, help="figure: .png, .svg or .pdf")
     plot_parser.add_argument(
         "--grasps",
@@ -36,7 +46,10 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "all: every grasp in output order",
     )
     plot_parser.add_argument(
-        "--top", type=int, default=3, help="how many grasps to draw (default 3; 0 for all)"
+        "--top",
+        type=bounded_int(0, 1_000_000),
+        default=3,
+        help="how many grasps to draw (default 3; 0 for all)",
     )
     plot_parser.add_argument("--types", help="only these grasp types, e.g. 1 or 1,2")
     plot_parser.add_argument(
@@ -48,17 +61,15 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "coloured certified, fragile or wrong (--grasps, --top and --types do not apply)",
     )
     plot_parser.add_argument("--size", default="800x600", help="WIDTHxHEIGHT pixels (800x600)")
-    plot_parser.add_argument("--dpi", type=int, default=100)
+    plot_parser.add_argument(
+        "--dpi", type=bounded_int(1, 2400), default=100, help="dots per inch (default 100)"
+    )
     plot_parser.add_argument("--label-vertices", action="store_true", help="number the vertices")
-    plot_parser.add_argument(
-        "--radius",
-        default="0",
-        help="finger radius (default 0); r > 0 draws the grown boundary and the finger discs",
+    add_radius_option(
+        plot_parser,
+        "finger radius (default 0); r > 0 draws the grown boundary and the finger discs",
     )
-    plot_parser.add_argument("--merge-collinear", action="store_true")
-    plot_parser.add_argument(
-        "--stretching", choices=["immobilizing", "all", "none"], default="immobilizing"
-    )
+    add_stretching_option(plot_parser)
     return plot_parser
 
 
@@ -73,18 +84,15 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def run(arguments: argparse.Namespace) -> int:
-    """Draw the figure into a temporary file beside the output, then rename it."""
-    import tempfile
+    """Draw the figure atomically: whole or not at all, never over the polygon file."""
     from pathlib import Path
 
     output = Path(arguments.output)
     if output.suffix.lower() not in {".png", ".svg", ".pdf"}:
         raise InputError(f"{output}: the figure must be a .png, .svg or .pdf file")
+    refuse_inputs(output, [arguments.polygon], "figure")
+    check_writable_target(output)
     size = _size(arguments.size)
-    if not 1 <= arguments.dpi <= 2400:
-        raise InputError(f"--dpi must be between 1 and 2400, got {arguments.dpi}")
-    if arguments.top < 0:
-        raise InputError(f"--top must be 0 (every grasp) or more, got {arguments.top}")
     types = None if arguments.types is None else set(type_list(arguments.types))
     try:
         import matplotlib  # noqa: F401  (plotting imports it lazily: check it is there)
@@ -92,10 +100,12 @@ def run(arguments: argparse.Namespace) -> int:
         from exactcap.plotting.grasps import plot_analysis, plot_check
     except ImportError as error:
         raise InputError(
-            f"exactcap plot needs matplotlib: pip install 'exactcap[plot]' ({error})"
+            f"exactcap plot needs matplotlib: pip install '.[plot]' in exactcap's folder ({error})"
         ) from None
-    radius = radius_option(arguments.radius)
-    polygon = load_polygon(arguments.polygon, merge_collinear=arguments.merge_collinear)
+    radius = arguments.radius
+    polygon = load_polygon(
+        arguments.polygon, merge_collinear=arguments.merge_collinear, limits=limits_of(arguments)
+    )
     if radius > 0:
         if arguments.colour_by == "verdict" or arguments.grasps == "all":
             raise InputError("with --radius, plot draws the immobilizing grasps coloured by type")
@@ -138,22 +148,6 @@ def run(arguments: argparse.Namespace) -> int:
                 label_vertices=arguments.label_vertices,
             )
 
-    # draw into a temporary file beside the output, then rename: a failure leaves no half figure
-    directory = output.parent if str(output.parent) else Path(".")
-    try:
-        descriptor, name = tempfile.mkstemp(
-            dir=directory, prefix=f".{output.name}.", suffix=output.suffix
-        )
-    except OSError as error:
-        raise InputError(f"{output}: cannot write: {error.strerror or error}") from None
-    os.close(descriptor)
-    temporary = Path(name)
-    try:
-        draw(temporary)
-        temporary.replace(output)
-    except OSError as error:
-        raise InputError(f"{output}: cannot write: {error.strerror or error}") from None
-    finally:
-        temporary.unlink(missing_ok=True)
-    print(f"exactcap plot: wrote {output}", file=sys.stderr)
+    write_atomically(output, draw)
+    print(printable(f"exactcap plot: wrote {output}"), file=sys.stderr)
     return EXIT_OK

@@ -49,7 +49,7 @@ try:
     from hypothesis import strategies as st
     from hypothesis.errors import NoSuchExample
 except ImportError as error:  # pragma: no cover - exercised only without hypothesis
-    raise ImportError("exactcap.fuzz needs hypothesis: pip install 'exactcap[fuzz]'") from error
+    raise ImportError("exactcap.fuzz needs hypothesis: pip install '.[fuzz]'") from error
 
 from exactcap.robustness import strategies
 

@@ -1,9 +1,9 @@
 """Hypothesis strategies that generate valid simple polygons with exact coordinates.
 
-Requires hypothesis (``pip install 'exactcap[fuzz]'``). Every strategy yields vertex lists
-(lists of ``(Fraction, Fraction)`` pairs) that :class:`exactcap.Polygon` accepts: at least
-three vertices, no repeated vertex, no straight or doubling-back corner, no
-self-intersection. Arguments are validated eagerly, when the strategy is built.
+Requires hypothesis (``pip install '.[fuzz]'`` in exactcap's folder). Every strategy yields
+vertex lists (lists of ``(Fraction, Fraction)`` pairs) that :class:`exactcap.Polygon`
+accepts: at least three vertices, no repeated vertex, no straight or doubling-back corner,
+no self-intersection. Arguments are validated eagerly, when the strategy is built.
 
 Families:
 
@@ -34,7 +34,7 @@ try:
     from hypothesis import strategies as st
 except ImportError as error:  # pragma: no cover - exercised only without hypothesis
     raise ImportError(
-        "exactcap.strategies needs hypothesis: pip install 'exactcap[fuzz]'"
+        "exactcap.strategies needs hypothesis: pip install '.[fuzz]' in exactcap's folder"
     ) from error
 
 __all__ = [
