@@ -7,18 +7,22 @@ file with exactly one record per input, in input order::
     {"key": "notched-rectangle.json", "status": "ok", "result": {... as analyse --json ...}}
     {"key": "line 17", "status": "error", "error": "edges 3 and 7 cross at (2, 5/3)"}
 
-Crash safety: a record is committed with a single ``write`` of its whole line, and only
-in input order (results that finish early wait in memory, for at most the window of
-tasks in flight). So the output is always a complete, ordered prefix, apart from at most
-one torn last line after a hard kill; rerunning the same command checks that prefix
-against the input, drops a torn line, skips what is done and appends the rest, never
-duplicating a record. Records hold no timestamps: an interrupted and resumed run writes
-the same bytes as an uninterrupted one.
+Crash safety: records are committed to ``OUTPUT.partial`` with a single ``write`` of each
+whole line, and only in input order (results that finish early wait in memory, for at most
+the window of tasks in flight); when the last one is in, ``OUTPUT.partial`` is renamed to
+``OUTPUT``. So ``OUTPUT`` is absent, the old file or complete, and the journal an ordered
+prefix apart from at most one torn last line after a hard kill; rerunning the same command
+checks that prefix against the input, drops a torn line, skips what is done and appends the
+rest, never duplicating a record. Records hold no timestamps: an interrupted and resumed
+run writes the same bytes as an uninterrupted one. Resuming reads the first 64 KiB of each
+committed line, so its memory does not grow with the records' size; only regular files are
+read or written.
 
-Engines: a local process pool over all cores (default), or Dask (``engine="dask"``,
-``pip install 'exactcap[dask]'``) on a ``LocalCluster`` or the scheduler given. A bad
-polygon becomes an error record; a worker that dies (out of memory, a crash) is replaced
-and its task retried once before it is recorded as an error.
+Executors: a local process pool over all cores (default), or Dask (``executor="dask"``,
+``pip install '.[dask]'``) on a ``LocalCluster`` or the scheduler given. A bad polygon
+becomes an error record; a worker that dies (out of memory, a crash) is replaced and its
+task retried once before it is recorded as an error. JSON Lines input is read a line at a
+time when its task is submitted, so memory holds the tasks in flight, not the file.
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ from __future__ import annotations
 import concurrent.futures
 import json
 import os
+import re
+import stat
 import sys
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -35,9 +41,10 @@ from typing import Any
 
 from exactcap.errors import ExactcapError, InputError
 from exactcap.grasps.analysis import analyse
-from exactcap.inputs.exact_json import parse_json
+from exactcap.inputs.exact_json import JsonSyntaxError, parse_json
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 from exactcap.inputs.polygon_files import polygon_from_document
+from exactcap.reports.files import LineJournal, refuse_inputs
 from exactcap.reports.grasps import analysis_document
 
 __all__ = ["BatchOptions", "Item", "Summary", "analyse_item", "iter_items", "run_batch"]
@@ -55,11 +62,18 @@ class BatchOptions:
 
 @dataclass(frozen=True, slots=True)
 class Item:
-    """One input: its key in the output, and a file path or the text of a JSON line."""
+    """One input: its key in the output, and a file path or the text of a JSON line.
+
+    A line of a JSON Lines file is first known by its place (``path``, ``offset`` and
+    ``length``, with ``text`` None and ``line`` True) and read just before it is analysed.
+    """
 
     key: str
     path: str | None
     text: str | None
+    offset: int = 0
+    length: int = 0
+    line: bool = False
 
 
 @dataclass(slots=True)
@@ -83,26 +97,90 @@ class Summary:
         return text
 
 
-def iter_items(source: str | Path) -> list[Item]:
-    """The inputs of a folder (``*.json`` by name) or of a JSON Lines file (by line)."""
+def iter_items(source: str | Path, limits: Limits = DEFAULT_LIMITS) -> list[Item]:
+    """The inputs of a folder (``*.json`` by name) or of a JSON Lines file (by line).
+
+    A JSON Lines file is scanned for line ends in bounded memory (a line longer than
+    ``limits.max_file_bytes`` is refused); each line is read when it is analysed. A file
+    that is one pretty-printed JSON document rather than JSON Lines is refused.
+    """
     source = Path(source)
-    if source.is_dir():
+    try:
+        mode = source.stat().st_mode
+    except OSError as error:
+        raise InputError(f"{source}: cannot read: {error.strerror or error}") from None
+    if stat.S_ISDIR(mode):
         return [
             Item(path.name, str(path), None)
             for path in sorted(source.glob("*.json"), key=lambda p: p.name)
         ]
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{source}: is not a folder or a regular file (a device or a pipe)")
+    items = []
     try:
         with source.open("rb") as handle:
-            lines = handle.read().split(b"\n")
+            number = offset = 0
+            while True:
+                raw = handle.readline(limits.max_file_bytes + 2)
+                if not raw:
+                    break
+                number += 1
+                if len(raw) > limits.max_file_bytes + 1:
+                    raise InputError(
+                        f"{source}: line {number} is longer than the limit of "
+                        f"{limits.max_file_bytes} bytes"
+                    )
+                if raw.strip():
+                    items.append(
+                        Item(f"line {number}", str(source), None, offset, len(raw), line=True)
+                    )
+                offset += len(raw)
     except OSError as error:
         raise InputError(f"{source}: cannot read: {error.strerror or error}") from None
-    items = []
-    for number, raw in enumerate(lines, start=1):
-        if raw.strip():
-            items.append(
-                Item(f"line {number}", None, raw.decode("utf-8", errors="surrogateescape"))
-            )
+    if items:
+        _refuse_one_document(source, _read_line(items[0]), limits)
     return items
+
+
+_OPENING = re.compile(r"\s*[\[{]")
+
+
+def _refuse_one_document(source: Path, first_line: str, limits: Limits) -> None:
+    """Refuse a pretty-printed JSON file given as JSON Lines (its first line is not JSON,
+    the whole file is): every line would become a bogus error record."""
+    if not _OPENING.match(first_line):
+        return
+    try:
+        parse_json(first_line, limits)
+        return
+    except InputError:
+        pass
+    if source.stat().st_size > limits.max_file_bytes:
+        return
+    try:
+        parse_json(source.read_bytes().decode("utf-8"), limits)
+    except (InputError, UnicodeDecodeError):
+        return
+    raise InputError(
+        f"{source}: holds one JSON document over several lines, not JSON Lines (one polygon "
+        "a line): give batch the folder it is in, or analyse it with exactcap analyse"
+    )
+
+
+def _read_line(item: Item) -> str:
+    """The text of a JSON Lines item (its line, read now)."""
+    assert item.path is not None
+    with open(item.path, "rb") as handle:
+        handle.seek(item.offset)
+        raw = handle.read(item.length)
+    return raw.decode("utf-8", errors="surrogateescape")
+
+
+def _loaded(item: Item) -> Item:
+    """The item with its text in memory (JSON Lines), ready to send to a worker."""
+    if not item.line or item.text is not None:
+        return item
+    return Item(item.key, None, _read_line(item), line=True)
 
 
 def analyse_item(item: Item, options: BatchOptions) -> dict[str, Any]:
@@ -117,13 +195,19 @@ def analyse_item(item: Item, options: BatchOptions) -> dict[str, Any]:
             except UnicodeDecodeError as error:
                 raise InputError(f"not UTF-8 text (byte {error.start})") from None
         else:
+            item = _loaded(item)
             assert item.text is not None
             options.limits.check_size(len(item.text))
             try:
                 text = item.text.encode("utf-8").decode("utf-8")
             except UnicodeEncodeError:
                 raise InputError("not UTF-8 text") from None
-        document = parse_json(text, options.limits)
+        try:
+            document = parse_json(text, options.limits)
+        except JsonSyntaxError as error:
+            if item.path is None:  # one line of a JSON Lines file: the key names the line
+                raise InputError(error.in_one_line()) from None
+            raise
         polygon = polygon_from_document(
             document,
             merge_collinear=options.merge_collinear,
@@ -156,50 +240,59 @@ def _record_line(record: dict[str, Any]) -> bytes:
     return (text + "\n").encode("utf-8")
 
 
+#: The start of every record line this module writes: its key (a JSON string) and status.
+_HEAD = re.compile(rb'\{"key":("(?:[^"\\]|\\.)*"),"status":"(ok|error)"')
+
+
 class _Output:
-    """The output file: an ordered prefix of records, appended one whole line at a time."""
+    """The output: records appended in input order through a journal (``OUTPUT.partial``)
+    that is renamed to ``OUTPUT`` when the last record is in."""
 
     def __init__(self, path: Path, items: list[Item]) -> None:
-        self.path = path
+        self.journal = LineJournal(path)
         self.failed_before = 0
         self.done = self._resume(items)
-        self.fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        self.complete = self.done == len(items) and self.journal.path.exists()
 
     def _resume(self, items: list[Item]) -> int:
-        """How many inputs the existing file already holds; drops a torn last line."""
-        if not self.path.exists():
+        """How many inputs are committed already (journal, or a finished or older output),
+        checked against the input; a torn last line is dropped."""
+        journal = self.journal
+        source = journal.partial if journal.partial.exists() else journal.path
+        if not source.exists():
             return 0
-        data = self.path.read_bytes()
-        keep = data.rfind(b"\n") + 1  # a torn last line (a hard kill mid-write) is dropped
-        lines = data[:keep].split(b"\n")[:-1]
-        for position, line in enumerate(lines):
-            try:
-                record = json.loads(line)
-                key = record["key"]
-            except (ValueError, KeyError, TypeError):
-                raise InputError(
-                    f"{self.path}: line {position + 1} is not a batch record"
-                ) from None
-            self.failed_before += record.get("status") == "error"
+        if source == journal.partial and journal.path.exists():
+            raise InputError(
+                f"{journal.path}: both it and {journal.partial.name} exist; "
+                "remove the one you do not want"
+            )
+        heads = journal.line_heads(source)
+        for position, head in enumerate(heads):
+            match = _HEAD.match(head)
+            if match is None:
+                raise InputError(f"{source}: line {position + 1} is not a batch record")
+            key = json.loads(match.group(1))
+            self.failed_before += match.group(2) == b"error"
             if position >= len(items) or key != items[position].key:
                 raise InputError(
-                    f"{self.path}: record {position + 1} is for {key!r}, not for this input "
+                    f"{source}: record {position + 1} is for {key!r}, not for this input "
                     "(a different input or options? remove the file to start again)"
                 )
-        if keep != len(data):
-            with self.path.open("r+b") as handle:
-                handle.truncate(keep)
-        return len(lines)
+        if source == journal.path and len(heads) < len(items):  # an unfinished older output
+            os.replace(journal.path, journal.partial)
+        return len(heads)
 
     def append(self, record: dict[str, Any]) -> None:
-        line = _record_line(record)
-        written = 0
-        while written < len(line):
-            written += os.write(self.fd, line[written:])
+        self.journal.append(_record_line(record))
 
-    def close(self) -> None:
-        os.fsync(self.fd)
-        os.close(self.fd)
+    def close(self, finished: bool) -> None:
+        """Sync the journal; rename it to the output when every record is in."""
+        if self.complete:
+            return
+        if finished:
+            self.journal.finish()
+        else:
+            self.journal.close()
 
 
 def _progress(total: int, initial: int, enabled: bool | None) -> Any:
@@ -216,24 +309,38 @@ def run_batch(
     output: str | Path,
     options: BatchOptions = BatchOptions(),
     *,
-    engine: str = "process",
+    executor: str = "process",
     workers: int | None = None,
     scheduler: str | None = None,
+    scheduler_timeout: float = 10.0,
     progress: bool | None = None,
+    engine: str | None = None,
 ) -> Summary:
-    """Analyse every input of ``source`` into ``output`` (see the module docstring)."""
-    items = iter_items(source)
-    out = _Output(Path(output), items)
+    """Analyse every input of ``source`` into ``output`` (see the module docstring).
+
+    ``executor`` is ``"process"`` or ``"dask"`` (``engine`` is its old name, still taken).
+    The output may not be an input: not ``source`` itself, nor a ``*.json`` file in the
+    ``source`` folder (the next run would read it as a polygon).
+    """
+    if engine is not None:
+        executor = engine
+    if executor not in ("process", "dask"):
+        raise InputError(f"unknown executor {executor!r} (process or dask)")
+    source, output = Path(source), Path(output)
+    refuse_inputs(output, [source], "output")
+    if source.is_dir() and output.suffix == ".json" and output.resolve().parent == source.resolve():
+        raise InputError(f"{output}: a .json file in the input folder would be read as a polygon")
+    items = iter_items(source, options.limits)
+    out = _Output(output, items)
     summary = Summary(skipped=out.done, skipped_failed=out.failed_before)
     todo = items[out.done :]
     bar = _progress(len(items), out.done, progress)
+    finished = False
     try:
-        if engine == "process":
+        if executor == "process":
             results = _process_pool(todo, options, workers)
-        elif engine == "dask":
-            results = _dask(todo, options, workers, scheduler)
         else:
-            raise InputError(f"unknown engine {engine!r} (process or dask)")
+            results = _dask(todo, options, workers, scheduler, scheduler_timeout)
         for record in results:
             out.append(record)
             if record["status"] == "ok":
@@ -242,8 +349,9 @@ def run_batch(
                 summary.failed += 1
             if bar is not None:
                 bar.update(1)
+        finished = True
     finally:
-        out.close()
+        out.close(finished)
         if bar is not None:
             bar.close()
     return summary
@@ -292,10 +400,10 @@ def _process_pool(
     def submit(item: Item) -> Any:
         executor = pool[0]
         try:
-            future = executor.submit(analyse_item, item, options)
+            future = executor.submit(analyse_item, _loaded(item), options)
         except concurrent.futures.process.BrokenProcessPool:
             executor = fresh_pool(executor)
-            future = executor.submit(analyse_item, item, options)
+            future = executor.submit(analyse_item, _loaded(item), options)
         owner[future] = (item, executor)
         return future
 
@@ -318,7 +426,7 @@ def _process_pool(
                         "error": "the worker analysing it died twice (memory or a crash)",
                     }
                 executor = fresh_pool(executor)
-                future = executor.submit(analyse_item, item, options)
+                future = executor.submit(analyse_item, _loaded(item), options)
 
     try:
         yield from _in_order(todo, submit, wait_any, result_of, window=4 * count)
@@ -327,12 +435,18 @@ def _process_pool(
 
 
 def _dask(
-    todo: list[Item], options: BatchOptions, workers: int | None, scheduler: str | None
+    todo: list[Item],
+    options: BatchOptions,
+    workers: int | None,
+    scheduler: str | None,
+    timeout: float,
 ) -> Iterator[dict[str, Any]]:
     try:
         from dask.distributed import Client, LocalCluster, wait
     except ImportError:
-        raise InputError("--engine dask needs dask: pip install 'exactcap[dask]'") from None
+        raise InputError(
+            "--executor dask needs dask: pip install '.[dask]' in exactcap's folder"
+        ) from None
     count = workers or os.cpu_count() or 1
     cluster = None
     if scheduler is None:
@@ -341,10 +455,16 @@ def _dask(
         )
         client = Client(cluster)
     else:
-        client = Client(scheduler)
+        try:
+            client = Client(scheduler, timeout=timeout)
+        except (OSError, TimeoutError, ValueError, TypeError) as error:
+            reason = " ".join(str(error).split()) or type(error).__name__
+            raise InputError(
+                f"--scheduler {scheduler}: cannot connect within {timeout:g} s: {reason}"
+            ) from None
 
     def submit(item: Item) -> Any:
-        return client.submit(analyse_item, item, options, pure=False)
+        return client.submit(analyse_item, _loaded(item), options, pure=False)
 
     def wait_any(futures: set[Any]) -> set[Any]:
         return set(wait(list(futures), return_when="FIRST_COMPLETED").done)
