@@ -91,8 +91,11 @@ def test_resume_refuses_a_foreign_output(
 
 
 def test_kill_and_resume(tmp_path: Path) -> None:
+    """Killed mid-run, the output does not exist yet; the journal holds a prefix the rerun
+    resumes; the finished output is the uninterrupted run's, byte for byte."""
     names = dataset(tmp_path / "in", 240, bad_every=11)
     out = tmp_path / "out.jsonl"
+    journal = tmp_path / "out.jsonl.partial"
     reference = tmp_path / "reference.jsonl"
     run_batch(tmp_path / "in", reference, workers=2)
     command = [
@@ -108,16 +111,20 @@ def test_kill_and_resume(tmp_path: Path) -> None:
     ]
     process = subprocess.Popen(command, start_new_session=True, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and (not out.exists() or out.read_bytes().count(b"\n") < 40):
+    while time.monotonic() < deadline and (
+        not journal.exists() or journal.read_bytes().count(b"\n") < 40
+    ):
         time.sleep(0.02)
     os.killpg(process.pid, signal.SIGKILL)  # the whole group: the batch and its workers
     process.wait()
-    partial = out.read_bytes().count(b"\n")
+    partial = journal.read_bytes().count(b"\n")
     assert 0 < partial < len(names), "the kill should land mid-run"
+    assert not out.exists()
     subprocess.run(command, check=False, stderr=subprocess.DEVNULL)
     got = records(out)
     assert [r["key"] for r in got] == names  # every input exactly once, in order
     assert out.read_bytes() == reference.read_bytes()  # identical to an uninterrupted run
+    assert not journal.exists()
 
 
 def test_dask_engine_gives_the_same_output(tmp_path: Path) -> None:
@@ -149,3 +156,64 @@ def test_items_never_raise() -> None:
         record = analyse_item(Item("x", None, text), options)
         assert record["status"] == "error" and "\n" not in record["error"]
     assert iter_items(ROOT / "examples")
+
+
+def test_jsonl_syntax_errors_name_the_column_not_line_1(tmp_path: Path) -> None:
+    """The record's key names the line; the error used to say 'at line 1 column 1' too."""
+    source = tmp_path / "in.jsonl"
+    source.write_text('{"vertices": [[0, 0], [4, 0], [0, 3]]}\n\n   {not json}\n')
+    run_batch(source, tmp_path / "out.jsonl", workers=1)
+    bad = records(tmp_path / "out.jsonl")[1]
+    assert bad["key"] == "line 3"
+    assert (
+        bad["error"]
+        == "invalid JSON at column 5: Expecting property name enclosed in double quotes"
+    )
+
+
+def test_resume_reads_committed_records_in_bounded_memory(tmp_path: Path) -> None:
+    """A journal whose records are tens of MB long is resumed reading 64 KiB of each."""
+    import tracemalloc
+
+    from exactcap.batch import _Output
+
+    items = [Item(f"p{k}.json", None, "{}") for k in range(3)]
+    journal = tmp_path / "out.jsonl.partial"
+    huge = '{"key":"p0.json","status":"ok","result":{"pad":"' + "x" * 30_000_000 + '"}}\n'
+    journal.write_text(huge + '{"key":"p1.json","status":"error","error":"no"}\n')
+    tracemalloc.start()
+    output = _Output(tmp_path / "out.jsonl", items)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert (output.done, output.failed_before) == (2, 1)
+    assert peak < 8_000_000  # the 30 MB record is never held whole
+    output.close(finished=False)
+
+
+def test_a_full_disk_is_a_clean_error(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """ENOSPC while committing a record: exit 2 naming the journal; the output does not
+    exist; the journal is a prefix that a rerun (with space again) completes."""
+    import errno
+
+    dataset(tmp_path / "in", 6)
+    real_write = os.write
+    calls = {"n": 0}
+
+    def full_after_two(fd: int, data: bytes) -> int:
+        calls["n"] += 1
+        if calls["n"] > 2:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return real_write(fd, data)
+
+    monkeypatch.setattr(os, "write", full_after_two)
+    out = tmp_path / "out.jsonl"
+    code = main(["batch", str(tmp_path / "in"), "-o", str(out), "--workers", "1"])
+    err = capsys.readouterr().err
+    assert code == 2 and "out.jsonl.partial: cannot write: No space left on device" in err
+    assert err.count("\n") == 1 and not out.exists()
+    monkeypatch.setattr(os, "write", real_write)
+    assert main(["batch", str(tmp_path / "in"), "-o", str(out), "--workers", "1"]) == 1
+    run_batch(tmp_path / "in", tmp_path / "reference.jsonl", workers=1)
+    assert out.read_bytes() == (tmp_path / "reference.jsonl").read_bytes()

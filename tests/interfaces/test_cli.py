@@ -158,9 +158,7 @@ def test_merge_collinear_option(capsys: pytest.CaptureFixture[str], tmp_path: Pa
 
 
 def test_usage_errors_are_one_line(capsys: pytest.CaptureFixture[str]) -> None:
-    with pytest.raises(SystemExit) as caught:
-        main(["analyse"])
-    assert caught.value.code == 2
+    assert main(["analyse"]) == 2  # main returns every status, usage errors included
     assert capsys.readouterr().err.count("\n") == 1
 
 

@@ -67,6 +67,6 @@ def test_plot_without_matplotlib_is_a_clear_error() -> None:
         cwd=ROOT,
     )  # fmt: skip
     assert result.returncode == 2
-    assert "pip install 'exactcap[plot]'" in result.stderr
+    assert "pip install '.[plot]'" in result.stderr  # exactcap is installed from its clone
     assert "Traceback" not in result.stderr
     assert not (ROOT / "unused.png").exists()
