@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from exactcap.cli.common import (
     EXIT_OK,
@@ -19,11 +20,10 @@ from exactcap.cli.common import (
     limits_of,
 )
 from exactcap.errors import InputError
-from exactcap.geometry.polygon import Polygon
-from exactcap.grasps.analysis import analyse
 from exactcap.inputs.polygon_files import load_polygon
-from exactcap.reports.formatting import dumps
-from exactcap.reports.grasps import analysis_document, render_report
+
+if TYPE_CHECKING:
+    from exactcap.geometry.polygon import Polygon
 
 __all__ = ["add_parser", "run"]
 
@@ -68,6 +68,10 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
 
 def run(arguments: argparse.Namespace) -> int:
     """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
+    from exactcap.grasps.analysis import analyse
+    from exactcap.reports.formatting import dumps
+    from exactcap.reports.grasps import analysis_document, render_report
+
     radius = arguments.radius
     if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
         raise InputError("--global is for point fingers (--radius 0) and the exact engine")
@@ -94,6 +98,7 @@ def run(arguments: argparse.Namespace) -> int:
 def _run_disc(polygon: Polygon, radius: Fraction, arguments: argparse.Namespace) -> int:
     from exactcap.discs.grasps import analyse_disc
     from exactcap.reports.discs import disc_document, render_disc_report
+    from exactcap.reports.formatting import dumps
 
     if arguments.engine == "float":
         raise InputError(
@@ -109,6 +114,7 @@ def _run_disc(polygon: Polygon, radius: Fraction, arguments: argparse.Namespace)
 
 def _run_float(polygon: Polygon, arguments: argparse.Namespace) -> int:
     from exactcap.arithmetic.radicals import nearest_float
+    from exactcap.reports.formatting import dumps
     from exactcap.reports.twin import float_analysis_document, render_float_report
     from exactcap.robustness.float_twin import float_analyse
 

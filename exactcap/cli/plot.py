@@ -16,7 +16,6 @@ from exactcap.cli.common import (
     type_list,
 )
 from exactcap.errors import InputError
-from exactcap.grasps.analysis import analyse
 from exactcap.inputs.polygon_files import load_polygon
 from exactcap.reports.files import check_writable_target, refuse_inputs, write_atomically
 from exactcap.reports.formatting import printable
@@ -102,6 +101,8 @@ def run(arguments: argparse.Namespace) -> int:
         raise InputError(
             f"exactcap plot needs matplotlib: pip install '.[plot]' in exactcap's folder ({error})"
         ) from None
+    from exactcap.grasps.analysis import analyse
+
     radius = arguments.radius
     polygon = load_polygon(
         arguments.polygon, merge_collinear=arguments.merge_collinear, limits=limits_of(arguments)

@@ -8,12 +8,10 @@ correctly rounded value and the bottleneck finger pair that attains it.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.arithmetic.rationals import format_rational
-from exactcap.cages.analysis import GlobalResults
-from exactcap.cages.capture import GlobalOpenings, Opening
 from exactcap.grasps.analysis import Analysis
 from exactcap.grasps.model import Grasp, features_label
 from exactcap.reports.formatting import (
@@ -24,7 +22,11 @@ from exactcap.reports.formatting import (
     text_table,
 )
 
-__all__ = ["convergence_document", "global_table", "opening_document"]
+if TYPE_CHECKING:
+    from exactcap.cages.analysis import GlobalResults
+    from exactcap.cages.capture import GlobalOpenings, Opening
+
+__all__ = ["add_openings", "convergence_document", "global_table", "opening_document"]
 
 
 def global_table(analysis: Analysis, results: GlobalResults) -> list[str]:
@@ -90,3 +92,15 @@ def convergence_document(openings: GlobalOpenings, ranked: Sequence[Grasp]) -> d
             "fingers": [point_document(p) for p in minimum.fingers],
         }
     return document
+
+
+def add_openings(
+    documents: list[dict[str, Any]], results: GlobalResults, ranked: Sequence[Grasp]
+) -> None:
+    """Add ``capture`` and ``convergence`` to the ranked grasps' documents (the first ones)
+    and ``release`` to the immobilizing stretching ones'. O(g)."""
+    for row, openings in enumerate(results.squeezing):
+        documents[row]["capture"] = opening_document(openings.capture)
+        documents[row]["convergence"] = convergence_document(openings, ranked)
+    for row, opening in results.release.items():
+        documents[row]["release"] = opening_document(opening)

@@ -8,17 +8,15 @@ deterministic. With the whole-polygon openings (``--global``) the tables and doc
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from exactcap._version import __version__
 from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.arithmetic.rationals import format_point, format_rational
-from exactcap.cages.analysis import GlobalResults
 from exactcap.geometry.polygon import Point
 from exactcap.grasps.analysis import Analysis
 from exactcap.grasps.intervals import CapturingInterval
 from exactcap.grasps.model import Grasp, features_label
-from exactcap.reports.cages import convergence_document, global_table, opening_document
 from exactcap.reports.formatting import (
     exact,
     feature_document,
@@ -28,6 +26,9 @@ from exactcap.reports.formatting import (
     short_float,
     text_table,
 )
+
+if TYPE_CHECKING:
+    from exactcap.cages.analysis import GlobalResults
 
 __all__ = ["analysis_document", "grasp_document", "render_report"]
 
@@ -84,6 +85,8 @@ def render_report(analysis: Analysis, global_results: GlobalResults | None = Non
     else:
         lines.append("No immobilizing squeezing grasp (type 1 or 2).")
     if global_results is not None:
+        from exactcap.reports.cages import global_table
+
         lines += global_table(analysis, global_results)
     others = [grasp for grasp in analysis.grasps if grasp.interval is None]
     if others:
@@ -159,18 +162,11 @@ def analysis_document(
     """
     polygon = analysis.polygon
     counts = analysis.counts()
-    grasps = []
-    ranked = analysis.ranked
-    for row, grasp in enumerate(analysis.grasps):
-        document = grasp_document(grasp)
-        if global_results is not None:
-            if row < len(global_results.squeezing):
-                openings = global_results.squeezing[row]
-                document["capture"] = opening_document(openings.capture)
-                document["convergence"] = convergence_document(openings, ranked)
-            if row in global_results.release:
-                document["release"] = opening_document(global_results.release[row])
-        grasps.append(document)
+    grasps = [grasp_document(grasp) for grasp in analysis.grasps]
+    if global_results is not None:
+        from exactcap.reports.cages import add_openings
+
+        add_openings(grasps, global_results, analysis.ranked)
     return {
         "exactcap": __version__,
         "polygon": polygon_summary(polygon),
