@@ -26,6 +26,8 @@ __all__ = [
     "nearest_float",
     "nearest_float_sqrt",
     "nearest_float_sqrt_difference",
+    "nearest_float_sqrt_difference_ratio",
+    "nearest_float_sqrt_ratio",
     "sign",
     "sign_a_plus_b_sqrt_c",
     "sqrt_difference_enclosure",
@@ -143,6 +145,71 @@ def nearest_float_sqrt_difference(high: Fraction | int, low: Fraction | int) -> 
 def nearest_float_sqrt(value: Fraction | int) -> float:
     """``sqrt(value)`` correctly rounded to the nearest double, for rational ``value >= 0``."""
     return nearest_float_sqrt_difference(value, 0)
+
+
+def _sqrt_enclosure(p: int, q: int, bits: int) -> tuple[int, bool]:
+    """``(r, exact)``: ``r <= sqrt(p/q) * 2**bits <= r + 1``, and whether ``r`` is it."""
+    shifted = p << (2 * bits)
+    root = math.isqrt(shifted // q)
+    return root, root * root * q == shifted
+
+
+def _precision(p: int, q: int) -> int:
+    """Fraction bits that give ``sqrt(p/q) * 2**bits`` at least 66 significant bits."""
+    return max(0, 68 - (p.bit_length() - q.bit_length()) // 2)
+
+
+def nearest_float_sqrt_ratio(p: int, q: int) -> float:
+    """``sqrt(p/q)`` correctly rounded, for ints ``p >= 0`` and ``q > 0`` (not reduced).
+
+    The same result as :func:`nearest_float_sqrt` of ``Fraction(p, q)`` without building
+    one: an integer square root with 66 or more significant bits encloses the root in
+    ``[r, r + 1] * 2**-bits``; both ends rounding to one double decide it (else more bits:
+    an irrational root is never a rounding boundary, a rational one is found exact).
+    About a microsecond for numbers of a few hundred bits.
+    """
+    if p == 0:
+        return 0.0
+    bits = _precision(p, q)
+    while True:
+        root, exact = _sqrt_enclosure(p, q, bits)
+        try:
+            first = root / (1 << bits)  # CPython's int true division rounds correctly
+            if exact:
+                return first
+            last = (root + 1) / (1 << bits)
+        except OverflowError:
+            return math.inf
+        if first == last:
+            return first
+        if is_rational_square(Fraction(p, q)):
+            return nearest_float(_rational_sqrt(Fraction(p, q)))
+        bits *= 2
+
+
+def nearest_float_sqrt_difference_ratio(ph: int, qh: int, pl: int, ql: int) -> float:
+    """``sqrt(ph/qh) - sqrt(pl/ql)`` correctly rounded (ints, ``q > 0``), as
+    :func:`nearest_float_sqrt_difference` gives it, without building Fractions (unless the
+    first enclosure does not decide: then a rational difference is rounded directly)."""
+    if ph * ql == pl * qh:
+        return 0.0
+    bits = max(_precision(ph, qh), _precision(pl, ql) if pl else 0)
+    while True:
+        high_lo, high_exact = _sqrt_enclosure(ph, qh, bits)
+        low_lo, low_exact = _sqrt_enclosure(pl, ql, bits)
+        high_hi = high_lo + (not high_exact)
+        low_hi = low_lo + (not low_exact)
+        try:
+            first = (high_lo - low_hi) / (1 << bits)
+            last = (high_hi - low_lo) / (1 << bits)
+        except OverflowError:
+            return math.inf if ph * ql > pl * qh else -math.inf
+        if first == last:
+            return first
+        high, low = Fraction(ph, qh), Fraction(pl, ql)
+        if is_rational_square(high) and is_rational_square(low):
+            return nearest_float(_rational_sqrt(high) - _rational_sqrt(low))
+        bits *= 2
 
 
 def sqrt_difference_enclosure(high: Fraction, low: Fraction) -> tuple[float, float] | None:

@@ -70,7 +70,7 @@ def run(arguments: argparse.Namespace) -> int:
     """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
     from exactcap.grasps.analysis import analyse
     from exactcap.reports.formatting import dumps
-    from exactcap.reports.grasps import analysis_document, render_report
+    from exactcap.reports.grasps import analysis_document, render_report, write_analysis_json
 
     radius = arguments.radius
     if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
@@ -88,7 +88,9 @@ def run(arguments: argparse.Namespace) -> int:
         from exactcap.cages.analysis import global_results
 
         results = global_results(analysis)
-    if arguments.json:
+    if arguments.json and results is None:
+        write_analysis_json(analysis, sys.stdout.write)
+    elif arguments.json:
         sys.stdout.write(dumps(analysis_document(analysis, results)))
     else:
         sys.stdout.write(render_report(analysis, results))

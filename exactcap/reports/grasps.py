@@ -8,6 +8,7 @@ deterministic. With the whole-polygon openings (``--global``) the tables and doc
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from exactcap._version import __version__
@@ -18,6 +19,7 @@ from exactcap.grasps.analysis import Analysis
 from exactcap.grasps.intervals import CapturingInterval
 from exactcap.grasps.model import Grasp, features_label
 from exactcap.reports.formatting import (
+    dumps,
     exact,
     feature_document,
     point_document,
@@ -26,11 +28,17 @@ from exactcap.reports.formatting import (
     short_float,
     text_table,
 )
+from exactcap.reports.table_writer import JsonPieces, TableRows, json_fallback, json_texts
 
 if TYPE_CHECKING:
     from exactcap.cages.analysis import GlobalResults
 
-__all__ = ["analysis_document", "grasp_document", "render_report"]
+__all__ = [
+    "analysis_document",
+    "grasp_document",
+    "render_report",
+    "write_analysis_json",
+]
 
 
 def _segment(segment: tuple[Point, Point]) -> str:
@@ -42,6 +50,59 @@ def _where(grasp: Grasp) -> str:
         return ", ".join(format_point(*finger) for finger in grasp.fingers)
     assert grasp.family is not None
     return " | ".join(_segment(segment) for segment in grasp.family)
+
+
+def _text_rows(analysis: Analysis) -> tuple[list[list[str]], list[list[str]]]:
+    """The cells of the ranked table and of the other grasps' table, from the table's
+    columns (:class:`~exactcap.reports.table_writer.TableRows`); rows the templates do not
+    cover go through their exact grasp."""
+    table, ring = analysis.table, analysis.polygon.ring
+    rows = TableRows(ring, table)
+    label = [f"v{user}" for user in rows.user]
+    edge_label = [f"e{edge}" for edge in rows.user_edge]
+    point = [f"({x}, {y})" for x, y in rows.vertex_texts]
+    ranked: list[list[str]] = []
+    others: list[list[str]] = []
+    for rank, row in enumerate(rows.rows(), start=1):
+        if isinstance(row, int):
+            grasp = table.grasp(ring, row)
+            interval = grasp.interval
+            if interval is not None:
+                ranked.append(
+                    [str(rank), str(int(grasp.type)), features_label(grasp.features),
+                     _where(grasp), short_float(interval.lo), short_float(interval.hi),
+                     short_float(interval.width), format_rational(interval.lo_squared),
+                     format_rational(interval.hi_squared)]
+                )  # fmt: skip
+            else:
+                others.append(
+                    [str(int(grasp.type)), grasp.kind.value,
+                     "yes" if grasp.immobilizing else "no", features_label(grasp.features),
+                     _where(grasp), short_float(nearest_float_sqrt(grasp.distance_squared)),
+                     format_rational(grasp.distance_squared)]
+                )  # fmt: skip
+            continue
+        shape, kind_type, kind, first, second, foot, distance_squared, distance, interval = row
+        if shape == 0:
+            features = f"{label[first]}, {label[second]}"
+            where = f"{point[first]}, {point[second]}"
+        else:
+            features = f"{label[first]}, {edge_label[second]}"
+            where = f"{point[first]}, ({foot[0]}, {foot[1]})"
+        if interval is not None:
+            hi2, hi, width = interval[:3]
+            ranked.append(
+                [str(rank), str(kind_type), features, where, short_float(distance),
+                 short_float(hi), short_float(width), distance_squared, hi2]
+            )  # fmt: skip
+        else:
+            immobilizing = kind_type == 1 or (kind == 0 and kind_type == 2)
+            others.append(
+                [str(kind_type), ("squeezing", "stretching")[kind],
+                 "yes" if immobilizing else "no", features, where, short_float(distance),
+                 distance_squared]
+            )  # fmt: skip
+    return ranked, others
 
 
 def render_report(analysis: Analysis, global_results: GlobalResults | None = None) -> str:
@@ -60,51 +121,21 @@ def render_report(analysis: Analysis, global_results: GlobalResults | None = Non
         merged = ", ".join(str(i) for i in polygon.merged_vertices)
         lines.append(f"merged straight vertices: {merged}")
     lines.append("")
-    ranked = analysis.ranked
-    if ranked:
+    ranked_rows, other_rows = _text_rows(analysis)
+    if ranked_rows:
         lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
-        rows = []
-        for rank, grasp in enumerate(ranked, start=1):
-            interval = grasp.interval
-            assert interval is not None
-            rows.append(
-                [
-                    str(rank),
-                    str(int(grasp.type)),
-                    features_label(grasp.features),
-                    _where(grasp),
-                    short_float(interval.lo),
-                    short_float(interval.hi),
-                    short_float(interval.width),
-                    format_rational(interval.lo_squared),
-                    format_rational(interval.hi_squared),
-                ]
-            )
         header = ["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"]
-        lines += text_table(header, rows)
+        lines += text_table(header, ranked_rows)
     else:
         lines.append("No immobilizing squeezing grasp (type 1 or 2).")
     if global_results is not None:
         from exactcap.reports.cages import global_table
 
         lines += global_table(analysis, global_results)
-    others = [grasp for grasp in analysis.grasps if grasp.interval is None]
-    if others:
+    if other_rows:
         lines += ["", "Other equilibrium grasps:"]
-        rows = [
-            [
-                str(int(grasp.type)),
-                grasp.kind.value,
-                "yes" if grasp.immobilizing else "no",
-                features_label(grasp.features),
-                _where(grasp),
-                short_float(nearest_float_sqrt(grasp.distance_squared)),
-                format_rational(grasp.distance_squared),
-            ]
-            for grasp in others
-        ]
         header = ["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"]
-        lines += text_table(header, rows)
+        lines += text_table(header, other_rows)
     lines.append("")
     for kind, by_type in analysis.counts().items():
         counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
@@ -160,19 +191,45 @@ def analysis_document(
     and ``"convergence"``, immobilizing stretching grasps ``"release"``: each an exact
     ``"squared"`` string, its correctly rounded ``"value"`` and a ``"bottleneck"`` finger pair.
     """
-    polygon = analysis.polygon
-    counts = analysis.counts()
     grasps = [grasp_document(grasp) for grasp in analysis.grasps]
     if global_results is not None:
         from exactcap.reports.cages import add_openings
 
         add_openings(grasps, global_results, analysis.ranked)
+    return {**analysis_document_header(analysis), "grasps": grasps}
+
+
+def write_analysis_json(analysis: Analysis, write: Callable[[str], Any]) -> None:
+    """``analyse --json`` in pieces: exactly the text of ``dumps(analysis_document(a))``,
+    written from the grasp table (:mod:`exactcap.reports.table_writer`) a block of rows at
+    a time, so memory holds one block. O(1) integer work a row."""
+    table, ring = analysis.table, analysis.polygon.ring
+    document = analysis_document_header(analysis)
+    text = dumps({**document, "grasps": []})
+    if not len(table):
+        write(text)
+        return
+    cut = text.rindex("[]")
+    write(text[:cut] + "[\n")
+    rows = TableRows(ring, table)
+
+    def fallback(row: int) -> str:
+        return json_fallback(grasp_document(table.grasp(ring, row)))
+
+    separator = ""
+    for block in json_texts(rows, JsonPieces(rows), fallback):
+        write(separator + ",\n".join(block))
+        separator = ",\n"
+    write("\n  ]" + text[cut + 2 :])
+
+
+def analysis_document_header(analysis: Analysis) -> dict[str, Any]:
+    """The document's keys before ``"grasps"``: version, polygon summary, counts."""
     return {
         "exactcap": __version__,
-        "polygon": polygon_summary(polygon),
+        "polygon": polygon_summary(analysis.polygon),
         "counts": {
             kind.value: {str(int(t)): count for t, count in by_type.items()}
-            for kind, by_type in counts.items()
+            for kind, by_type in analysis.counts().items()
         },
-        "grasps": grasps,
     }

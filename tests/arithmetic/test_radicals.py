@@ -15,6 +15,8 @@ from exactcap.arithmetic.radicals import (
     is_rational_square,
     nearest_float_sqrt,
     nearest_float_sqrt_difference,
+    nearest_float_sqrt_difference_ratio,
+    nearest_float_sqrt_ratio,
     sign_a_plus_b_sqrt_c,
     sqrt_difference_enclosure,
 )
@@ -129,3 +131,37 @@ def test_arguments_are_checked() -> None:
         sign_a_plus_b_sqrt_c(1, 1, -1)
     with pytest.raises(ValueError, match="non-negative"):
         compare_sqrt_differences(-1, 0, 0, 0)
+
+
+ratios = st.tuples(st.integers(0, 10**40), st.integers(1, 10**40)) | st.tuples(
+    st.integers(0, 2**3000), st.integers(1, 2**60)
+)
+
+
+@given(ratios)
+def test_ratio_kernel_is_the_fraction_one(ratio: tuple[int, int]) -> None:
+    """The int kernel the table writer uses gives what the Fraction path gives."""
+    p, q = ratio
+    assert nearest_float_sqrt_ratio(p, q) == nearest_float_sqrt(Fraction(p, q))
+
+
+@given(ratios, ratios, st.integers(1, 10**6))
+def test_difference_ratio_kernel_is_the_fraction_one(
+    high: tuple[int, int], low: tuple[int, int], common: int
+) -> None:
+    (ph, qh), (pl, ql) = high, low
+    exact = nearest_float_sqrt_difference(Fraction(ph, qh), Fraction(pl, ql))
+    assert nearest_float_sqrt_difference_ratio(ph, qh, pl, ql) == exact
+    # unreduced numerators and denominators give the same
+    assert nearest_float_sqrt_difference_ratio(ph * common, qh * common, pl, ql) == exact
+
+
+def test_ratio_kernels_on_rational_squares_and_ties() -> None:
+    assert nearest_float_sqrt_ratio(1, 9) == 1 / 3
+    assert nearest_float_sqrt_ratio(169 * 7, 4 * 7) == 6.5
+    assert nearest_float_sqrt_difference_ratio(26, 1, 16, 1) == 1.099019513592785
+    assert nearest_float_sqrt_difference_ratio(4, 9, 1, 9) == nearest_float_sqrt_difference(
+        Fraction(4, 9), Fraction(1, 9)
+    )
+    assert nearest_float_sqrt_ratio(10**700, 1) == math.inf
+    assert nearest_float_sqrt_ratio(1, 10**600) == 1e-300

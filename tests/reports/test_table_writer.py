@@ -1,0 +1,125 @@
+"""The table writer gives the document writer's bytes: JSON and text, on every example and
+on random polygons of every kind of coordinate (integers small and huge, decimals,
+fractions, merged collinear vertices), every stretching choice and type filter."""
+
+from __future__ import annotations
+
+import io
+from fractions import Fraction
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from exactcap import Polygon, analyse
+from exactcap.inputs.polygon_files import load_polygon
+from exactcap.reports.formatting import dumps
+from exactcap.reports.grasps import analysis_document, write_analysis_json
+from exactcap.strategies import (
+    collinear_decimal_polygons,
+    notched_rectangles,
+    scaled_polygons,
+    simple_polygons,
+    star_polygons,
+)
+from tests.helpers import ROOT
+
+EXAMPLES = sorted(
+    p for p in (ROOT / "examples").rglob("*.json") if not p.name.endswith(".grasps.json")
+)
+
+
+def both(polygon: Polygon, stretching: str = "all", types: object = None) -> tuple[str, str]:
+    analysis = analyse(polygon, include_stretching=stretching, types=types)  # type: ignore[arg-type]
+    stream = io.StringIO()
+    write_analysis_json(analysis, stream.write)
+    return stream.getvalue(), dumps(analysis_document(analysis))
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+@pytest.mark.parametrize("stretching", ["immobilizing", "all", "none"])
+def test_examples(path: object, stretching: str) -> None:
+    try:
+        polygon = load_polygon(path)  # type: ignore[arg-type]
+    except Exception:
+        polygon = load_polygon(path, merge_collinear=True)  # type: ignore[arg-type]
+    fast, reference = both(polygon, stretching)
+    assert fast == reference
+
+
+def test_merged_chains_and_families_go_through_the_fallback() -> None:
+    """Edges of merged chains and type-3 families are written by the document writer."""
+    vertices = [(0, 0), (3, 0), (6, 0), (6, 4), (4, 4), (3, 2), (2, 4), (0, 4)]
+    polygon = Polygon(vertices, merge_collinear=True)
+    fast, reference = both(polygon)
+    assert fast == reference and '"merged_edges"' in fast and '"family"' in fast
+
+
+def test_an_empty_analysis() -> None:
+    fast, reference = both(Polygon([(0, 0), (4, 0), (0, 3)]), "none", {1, 2})
+    assert fast == reference and '"grasps": []' in fast
+
+
+polygons = st.one_of(
+    star_polygons(max_vertices=16),
+    simple_polygons(),
+    notched_rectangles(),
+    collinear_decimal_polygons(),
+    scaled_polygons(),
+    star_polygons(max_vertices=10).map(
+        lambda vs: [(x * 2**40 + 1, y * 2**40) for x, y in vs]  # beyond the int64 fast path
+    ),
+    star_polygons(max_vertices=10).map(lambda vs: [(x / 7, y / 3) for x, y in vs]),
+)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=list(HealthCheck))
+@given(polygons, st.sampled_from(["immobilizing", "all", "none"]))
+def test_random_polygons(vertices: list[tuple[Fraction, Fraction]], stretching: str) -> None:
+    fast, reference = both(Polygon(vertices), stretching)
+    assert fast == reference
+
+
+def reference_report_rows(polygon: Polygon, stretching: str) -> tuple[list[list[str]], ...]:
+    """The text tables' cells built from exact grasp objects (the writer before the table
+    writer), as an independent path."""
+    from exactcap.arithmetic.radicals import nearest_float_sqrt
+    from exactcap.arithmetic.rationals import format_point, format_rational
+    from exactcap.grasps.model import features_label
+    from exactcap.reports.formatting import short_float
+
+    analysis = analyse(polygon, include_stretching=stretching)  # type: ignore[arg-type]
+
+    def where(grasp: object) -> str:
+        fingers, family = grasp.fingers, grasp.family  # type: ignore[attr-defined]
+        if fingers is not None:
+            return ", ".join(format_point(*finger) for finger in fingers)
+        return " | ".join(
+            f"{format_point(*segment[0])}-{format_point(*segment[1])}" for segment in family
+        )
+
+    ranked = [
+        [str(rank), str(int(g.type)), features_label(g.features), where(g),
+         short_float(g.interval.lo), short_float(g.interval.hi), short_float(g.interval.width),
+         format_rational(g.interval.lo_squared), format_rational(g.interval.hi_squared)]
+        for rank, g in enumerate(analysis.ranked, start=1)
+    ]  # fmt: skip
+    others = [
+        [str(int(g.type)), g.kind.value, "yes" if g.immobilizing else "no",
+         features_label(g.features), where(g), short_float(nearest_float_sqrt(g.distance_squared)),
+         format_rational(g.distance_squared)]
+        for g in analysis.grasps if g.interval is None
+    ]  # fmt: skip
+    return ranked, others
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=list(HealthCheck))
+@given(polygons, st.sampled_from(["immobilizing", "all"]))
+def test_text_cells_match_the_grasp_objects(
+    vertices: list[tuple[Fraction, Fraction]], stretching: str
+) -> None:
+    from exactcap.reports.grasps import _text_rows
+
+    polygon = Polygon(vertices)
+    analysis = analyse(polygon, include_stretching=stretching)  # type: ignore[arg-type]
+    assert _text_rows(analysis) == reference_report_rows(polygon, stretching)
