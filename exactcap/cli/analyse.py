@@ -70,7 +70,7 @@ def run(arguments: argparse.Namespace) -> int:
     """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
     from exactcap.grasps.analysis import analyse
     from exactcap.reports.formatting import dumps
-    from exactcap.reports.grasps import analysis_document, render_report, write_analysis_json
+    from exactcap.reports.grasps import analysis_document, write_analysis_json, write_report
 
     radius = arguments.radius
     if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
@@ -93,7 +93,7 @@ def run(arguments: argparse.Namespace) -> int:
     elif arguments.json:
         sys.stdout.write(dumps(analysis_document(analysis, results)))
     else:
-        sys.stdout.write(render_report(analysis, results))
+        write_report(analysis, sys.stdout.write, results)
     return EXIT_OK
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -20,6 +20,7 @@ from exactcap.geometry.polygon import Point, Polygon
 from exactcap.grasps.model import EdgeFeature, Feature
 
 __all__ = [
+    "TextTable",
     "dumps",
     "exact",
     "feature_document",
@@ -55,14 +56,45 @@ def short_float(value: float) -> str:
     return f"{value:.10g}"
 
 
+class TextTable:
+    """An aligned plain-text table built a row at a time: each row is kept as one string
+    (its cells joined by a unit separator), so memory is a string a row, and the column
+    widths grow as rows come. :meth:`lines` lays it out, indented by two spaces."""
+
+    _SEPARATOR = "\x1f"
+
+    def __init__(self, header: Sequence[str]) -> None:
+        self.widths = [len(cell) for cell in header]
+        self.rows = [self._SEPARATOR.join(header)]
+
+    def add(self, cells: Sequence[str]) -> None:
+        widths = self.widths
+        for index, cell in enumerate(cells):
+            widths[index] = max(widths[index], len(cell))
+        self.rows.append(self._SEPARATOR.join(cells))
+
+    def __len__(self) -> int:
+        """The number of rows, the header not counted."""
+        return len(self.rows) - 1
+
+    def lines(self) -> Iterator[str]:
+        widths = self.widths
+        for row in self.rows:
+            cells = row.split(self._SEPARATOR)
+            yield (
+                "  "
+                + "  ".join(
+                    cell.ljust(width) for cell, width in zip(cells, widths, strict=True)
+                ).rstrip()
+            )
+
+
 def text_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
     """Lines of an aligned plain-text table, indented by two spaces."""
-    widths = [max(len(cell) for cell in column) for column in zip(header, *rows, strict=True)]
-    return [
-        "  "
-        + "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
-        for row in (header, *rows)
-    ]
+    table = TextTable(header)
+    for row in rows:
+        table.add(row)
+    return list(table.lines())
 
 
 def exact(value: Fraction) -> str:

@@ -8,7 +8,8 @@ deterministic. With the whole-polygon openings (``--global``) the tables and doc
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import io
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from exactcap._version import __version__
@@ -19,6 +20,7 @@ from exactcap.grasps.analysis import Analysis
 from exactcap.grasps.intervals import CapturingInterval
 from exactcap.grasps.model import Grasp, features_label
 from exactcap.reports.formatting import (
+    TextTable,
     dumps,
     exact,
     feature_document,
@@ -26,9 +28,15 @@ from exactcap.reports.formatting import (
     polygon_summary,
     printable,
     short_float,
-    text_table,
 )
-from exactcap.reports.table_writer import JsonPieces, TableRows, json_fallback, json_texts
+from exactcap.reports.table_writer import (
+    JsonPieces,
+    TableRows,
+    TextPieces,
+    json_fallback,
+    json_texts,
+    text_blocks,
+)
 
 if TYPE_CHECKING:
     from exactcap.cages.analysis import GlobalResults
@@ -38,6 +46,7 @@ __all__ = [
     "grasp_document",
     "render_report",
     "write_analysis_json",
+    "write_report",
 ]
 
 
@@ -52,56 +61,75 @@ def _where(grasp: Grasp) -> str:
     return " | ".join(_segment(segment) for segment in grasp.family)
 
 
-def _text_rows(analysis: Analysis) -> tuple[list[list[str]], list[list[str]]]:
-    """The cells of the ranked table and of the other grasps' table, from the table's
-    columns (:class:`~exactcap.reports.table_writer.TableRows`); rows the templates do not
-    cover go through their exact grasp."""
+def _text_cells(analysis: Analysis) -> Iterator[tuple[bool, list[str]]]:
+    """``(ranked, cells)`` for every row in order: the ranked table's cells or the other
+    grasps' table's, from the table's columns
+    (:class:`~exactcap.reports.table_writer.TableRows`; plain vertex pairs of a
+    small-integer frame a block at a time); rows the templates do not cover go through
+    their exact grasp."""
     table, ring = analysis.table, analysis.polygon.ring
     rows = TableRows(ring, table)
     label = [f"v{user}" for user in rows.user]
     edge_label = [f"e{edge}" for edge in rows.user_edge]
     point = [f"({x}, {y})" for x, y in rows.vertex_texts]
+    pieces = TextPieces(rows)
+    for block, plain in text_blocks(rows, pieces):
+        missing = [position for position, cells in enumerate(plain) if cells is None]
+        computed = dict(zip(missing, rows.rows_at(block, missing), strict=True))
+        for position, cells in enumerate(plain):
+            if cells is not None:
+                yield False, cells
+                continue
+            row = computed[position]
+            if isinstance(row, int):
+                yield _grasp_cells(table.grasp(ring, row), row + 1)
+                continue
+            shape, kind_type, kind, first, second, foot, distance_squared, distance, interval = row
+            if shape == 0:
+                features = f"{label[first]}, {label[second]}"
+                where = f"{point[first]}, {point[second]}"
+            else:
+                features = f"{label[first]}, {edge_label[second]}"
+                where = f"{point[first]}, ({foot[0]}, {foot[1]})"
+            if interval is not None:
+                hi2, hi, width = interval[:3]
+                yield True, [
+                    str(block + position + 1), str(kind_type), features, where,
+                    short_float(distance), short_float(hi), short_float(width),
+                    distance_squared, hi2,
+                ]  # fmt: skip
+            else:
+                immobilizing = kind_type == 1 or (kind == 0 and kind_type == 2)
+                yield False, [
+                    str(kind_type), ("squeezing", "stretching")[kind],
+                    "yes" if immobilizing else "no", features, where, short_float(distance),
+                    distance_squared,
+                ]  # fmt: skip
+
+
+def _grasp_cells(grasp: Grasp, rank: int) -> tuple[bool, list[str]]:
+    """The cells of a row from its exact grasp (the rows the templates do not cover)."""
+    interval = grasp.interval
+    if interval is not None:
+        return True, [
+            str(rank), str(int(grasp.type)), features_label(grasp.features), _where(grasp),
+            short_float(interval.lo), short_float(interval.hi), short_float(interval.width),
+            format_rational(interval.lo_squared), format_rational(interval.hi_squared),
+        ]  # fmt: skip
+    return False, [
+        str(int(grasp.type)), grasp.kind.value, "yes" if grasp.immobilizing else "no",
+        features_label(grasp.features), _where(grasp),
+        short_float(nearest_float_sqrt(grasp.distance_squared)),
+        format_rational(grasp.distance_squared),
+    ]  # fmt: skip
+
+
+def _text_rows(analysis: Analysis) -> tuple[list[list[str]], list[list[str]]]:
+    """The cells of the ranked table and of the other grasps' table, in order."""
     ranked: list[list[str]] = []
     others: list[list[str]] = []
-    for rank, row in enumerate(rows.rows(), start=1):
-        if isinstance(row, int):
-            grasp = table.grasp(ring, row)
-            interval = grasp.interval
-            if interval is not None:
-                ranked.append(
-                    [str(rank), str(int(grasp.type)), features_label(grasp.features),
-                     _where(grasp), short_float(interval.lo), short_float(interval.hi),
-                     short_float(interval.width), format_rational(interval.lo_squared),
-                     format_rational(interval.hi_squared)]
-                )  # fmt: skip
-            else:
-                others.append(
-                    [str(int(grasp.type)), grasp.kind.value,
-                     "yes" if grasp.immobilizing else "no", features_label(grasp.features),
-                     _where(grasp), short_float(nearest_float_sqrt(grasp.distance_squared)),
-                     format_rational(grasp.distance_squared)]
-                )  # fmt: skip
-            continue
-        shape, kind_type, kind, first, second, foot, distance_squared, distance, interval = row
-        if shape == 0:
-            features = f"{label[first]}, {label[second]}"
-            where = f"{point[first]}, {point[second]}"
-        else:
-            features = f"{label[first]}, {edge_label[second]}"
-            where = f"{point[first]}, ({foot[0]}, {foot[1]})"
-        if interval is not None:
-            hi2, hi, width = interval[:3]
-            ranked.append(
-                [str(rank), str(kind_type), features, where, short_float(distance),
-                 short_float(hi), short_float(width), distance_squared, hi2]
-            )  # fmt: skip
-        else:
-            immobilizing = kind_type == 1 or (kind == 0 and kind_type == 2)
-            others.append(
-                [str(kind_type), ("squeezing", "stretching")[kind],
-                 "yes" if immobilizing else "no", features, where, short_float(distance),
-                 distance_squared]
-            )  # fmt: skip
+    for is_ranked, cells in _text_cells(analysis):
+        (ranked if is_ranked else others).append(cells)
     return ranked, others
 
 
@@ -110,6 +138,18 @@ def render_report(analysis: Analysis, global_results: GlobalResults | None = Non
 
     With ``global_results`` a table of whole-polygon openings follows the ranked one.
     """
+    text = io.StringIO()
+    write_report(analysis, text.write, global_results)
+    return text.getvalue()
+
+
+def write_report(
+    analysis: Analysis,
+    write: Callable[[str], Any],
+    global_results: GlobalResults | None = None,
+) -> None:
+    """:func:`render_report` in pieces: each table's rows are kept one string each
+    (:class:`~exactcap.reports.formatting.TextTable`) until its widths are known."""
     polygon = analysis.polygon
     reflex = ", ".join(str(i) for i in polygon.reflex_vertices) or "none"
     lines = [
@@ -121,26 +161,43 @@ def render_report(analysis: Analysis, global_results: GlobalResults | None = Non
         merged = ", ".join(str(i) for i in polygon.merged_vertices)
         lines.append(f"merged straight vertices: {merged}")
     lines.append("")
-    ranked_rows, other_rows = _text_rows(analysis)
-    if ranked_rows:
+    ranked = TextTable(["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"])
+    others = TextTable(["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"])
+    for is_ranked, cells in _text_cells(analysis):
+        (ranked if is_ranked else others).add(cells)
+    if len(ranked):
         lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
-        header = ["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"]
-        lines += text_table(header, ranked_rows)
+        write("\n".join(lines) + "\n")
+        _write_lines(ranked, write)
+        lines = []
     else:
         lines.append("No immobilizing squeezing grasp (type 1 or 2).")
+    del ranked
     if global_results is not None:
         from exactcap.reports.cages import global_table
 
         lines += global_table(analysis, global_results)
-    if other_rows:
+    if len(others):
         lines += ["", "Other equilibrium grasps:"]
-        header = ["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"]
-        lines += text_table(header, other_rows)
+        write("\n".join(lines) + "\n")
+        _write_lines(others, write)
+        lines = []
     lines.append("")
     for kind, by_type in analysis.counts().items():
         counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
         lines.append(f"{kind.value}: {counts}")
-    return "\n".join(lines) + "\n"
+    write("\n".join(lines) + "\n")
+
+
+def _write_lines(table: TextTable, write: Callable[[str], Any]) -> None:
+    block: list[str] = []
+    for line in table.lines():
+        block.append(line)
+        if len(block) == 4096:
+            write("\n".join(block) + "\n")
+            block = []
+    if block:
+        write("\n".join(block) + "\n")
 
 
 def _interval(interval: CapturingInterval) -> dict[str, Any]:

@@ -41,10 +41,12 @@ __all__ = [
     "JsonPieces",
     "Row",
     "TableRows",
+    "TextPieces",
     "json_fallback",
     "json_grasp",
     "json_lines_grasp",
     "json_texts",
+    "text_blocks",
 ]
 
 _KIND_NAMES = ("squeezing", "stretching")
@@ -358,3 +360,64 @@ def json_fallback(document: dict[str, Any]) -> str:
 def json_lines_grasp(document: dict[str, Any]) -> str:
     """One grasp document as a line of JSON Lines."""
     return json.dumps(document, ensure_ascii=False, allow_nan=False, separators=(",", ":"))
+
+
+# -- text (the cells of the report's tables) -----------------------------------------------
+class TextPieces:
+    """Per-vertex text of one ring for the report's cells, prepared once (O(n))."""
+
+    def __init__(self, rows: TableRows) -> None:
+        self.label = np.array([f"v{user}" for user in rows.user], dtype=object)
+        self.point = np.array([f"({x}, {y})" for x, y in rows.vertex_texts], dtype=object)
+        self.head = {
+            (kind_type, kind): (
+                str(kind_type),
+                _KIND_NAMES[kind],
+                "yes" if kind_type == 1 or (kind == 0 and kind_type == 2) else "no",
+            )
+            for kind_type in range(1, 7)
+            for kind in (0, 1)
+        }
+
+
+def text_blocks(
+    rows: TableRows, pieces: TextPieces
+) -> Iterator[tuple[int, list[list[str] | None]]]:
+    """``(first row, cells)`` a block at a time: the other-grasps cells of the plain vertex
+    pairs of a small-integer frame, laid out for the whole block; ``None`` where the row is
+    left to :meth:`TableRows.rows_at`."""
+    table = rows.table
+    for block in range(0, len(table), BLOCK_ROWS):
+        end = min(len(table), block + BLOCK_ROWS)
+        cells: list[list[str] | None] = [None] * (end - block)
+        if rows.vectorised:
+            shapes, witness = table.shape[block:end], table.witness[block:end]
+            plain = np.flatnonzero((shapes == 0) & (witness < 0))
+            if len(plain):
+                firsts = table.first[block:end][plain]
+                seconds = table.second[block:end][plain]
+                dx = rows.xs[seconds] - rows.xs[firsts]
+                dy = rows.ys[seconds] - rows.ys[firsts]
+                squares = dx * dx + dy * dy  # < 2**53: exact in int64 and in a double
+                distances = np.sqrt(squares.astype(np.float64))  # IEEE: correctly rounded
+                keys = zip(
+                    table.type[block:end][plain].tolist(),
+                    table.kind[block:end][plain].tolist(),
+                    strict=True,
+                )
+                laid_out = [
+                    [*pieces.head[key], f"{a}, {b}", f"{p}, {q}", f"{d:.10g}", str(square)]
+                    for key, a, b, p, q, d, square in zip(
+                        keys,
+                        pieces.label[firsts].tolist(),
+                        pieces.label[seconds].tolist(),
+                        pieces.point[firsts].tolist(),
+                        pieces.point[seconds].tolist(),
+                        distances.tolist(),
+                        squares.tolist(),
+                        strict=True,
+                    )
+                ]
+                for position, row_cells in zip(plain.tolist(), laid_out, strict=True):
+                    cells[position] = row_cells
+        yield block, cells
