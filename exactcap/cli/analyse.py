@@ -16,8 +16,10 @@ from exactcap.cli.common import (
     Commands,
     add_polygon_options,
     add_radius_option,
+    add_selection_options,
     add_stretching_option,
     limits_of,
+    selection_of,
 )
 from exactcap.errors import InputError
 from exactcap.inputs.polygon_files import load_polygon
@@ -41,8 +43,16 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         ),
     )
     add_polygon_options(analyse_parser, help='polygon file: {"vertices": [[x, y], ...]}')
-    analyse_parser.add_argument("--json", action="store_true", help="machine-readable output")
+    output = analyse_parser.add_mutually_exclusive_group()
+    output.add_argument("--json", action="store_true", help="machine-readable output")
+    output.add_argument(
+        "--jsonl",
+        action="store_true",
+        help="JSON Lines, streamed in bounded memory: a header line, one grasp a line in the "
+        "order found (not ranked), a counts line",
+    )
     add_stretching_option(analyse_parser)
+    add_selection_options(analyse_parser)
     add_radius_option(
         analyse_parser,
         "finger radius, an exact rational such as 1/10 or 0.25 (default 0: point fingers); "
@@ -75,29 +85,59 @@ def run(arguments: argparse.Namespace) -> int:
     radius = arguments.radius
     if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
         raise InputError("--global is for point fingers (--radius 0) and the exact engine")
+    if arguments.jsonl and (radius > 0 or arguments.engine == "float" or arguments.global_openings):
+        raise InputError(
+            "--jsonl streams the exact point-finger search: no --radius, --engine float or --global"
+        )
+    if arguments.jsonl and arguments.top:
+        raise InputError("--top needs the ranking, and --jsonl streams unranked: use --json")
+    types, stretching = selection_of(arguments)
     polygon = load_polygon(
         arguments.polygon, merge_collinear=arguments.merge_collinear, limits=limits_of(arguments)
     )
     if radius > 0:
-        return _run_disc(polygon, radius, arguments)
+        return _run_disc(polygon, radius, arguments, types)
     if arguments.engine == "float":
+        if types is not None or arguments.top:
+            raise InputError(
+                "--engine float lists every grasp: no --types, --immobilizing or --top"
+            )
         return _run_float(polygon, arguments)
-    analysis = analyse(polygon, include_stretching=arguments.stretching)
+    if arguments.jsonl:
+        from exactcap.grasps.analysis import iter_tables
+        from exactcap.reports.grasps import write_analysis_jsonl
+
+        searched = frozenset(range(1, 7)) if types is None else types
+        tables = iter_tables(polygon, include_stretching=stretching, types=searched)  # type: ignore[arg-type]
+        write_analysis_jsonl(polygon, tables, sys.stdout.write, stretching, searched)  # type: ignore[arg-type]
+        return EXIT_OK
+    analysis = analyse(polygon, include_stretching=stretching, types=types)  # type: ignore[arg-type]
+    limit = arguments.top or None
     results = None
     if arguments.global_openings:
         from exactcap.cages.analysis import global_results
 
         results = global_results(analysis)
     if arguments.json and results is None:
-        write_analysis_json(analysis, sys.stdout.write)
+        write_analysis_json(analysis, sys.stdout.write, limit)
     elif arguments.json:
-        sys.stdout.write(dumps(analysis_document(analysis, results)))
+        document = analysis_document(analysis, results)
+        if limit is not None:
+            document["grasps"] = document["grasps"][:limit]
+        sys.stdout.write(dumps(document))
     else:
-        write_report(analysis, sys.stdout.write, results)
+        write_report(analysis, sys.stdout.write, results, limit)
     return EXIT_OK
 
 
-def _run_disc(polygon: Polygon, radius: Fraction, arguments: argparse.Namespace) -> int:
+def _run_disc(
+    polygon: Polygon,
+    radius: Fraction,
+    arguments: argparse.Namespace,
+    types: frozenset[int] | None,
+) -> int:
+    import dataclasses
+
     from exactcap.discs.grasps import analyse_disc
     from exactcap.reports.discs import disc_document, render_disc_report
     from exactcap.reports.formatting import dumps
@@ -107,6 +147,15 @@ def _run_disc(polygon: Polygon, radius: Fraction, arguments: argparse.Namespace)
             "--engine float has no disc fingers yet: use --radius 0 or the exact engine"
         )
     analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
+    if types is not None or arguments.immobilizing or arguments.top:
+        grasps = [g for g in analysis.grasps if types is None or g.type in types]
+        others = [] if arguments.immobilizing else [
+            g for g in analysis.others if types is None or g.type in types
+        ]  # fmt: skip
+        if arguments.top:
+            others = others[: max(0, arguments.top - len(grasps))]
+            grasps = grasps[: arguments.top]
+        analysis = dataclasses.replace(analysis, grasps=tuple(grasps), others=tuple(others))
     if arguments.json:
         sys.stdout.write(dumps(disc_document(analysis)))
     else:

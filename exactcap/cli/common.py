@@ -29,11 +29,13 @@ __all__ = [
     "add_max_vertices_option",
     "add_polygon_options",
     "add_radius_option",
+    "add_selection_options",
     "add_stretching_option",
     "bounded_int",
     "exact_number",
     "limits_of",
     "seconds",
+    "selection_of",
     "type_list",
 ]
 
@@ -121,6 +123,37 @@ def add_max_vertices_option(parser: argparse.ArgumentParser) -> None:
         default=DEFAULT_LIMITS.max_vertices,
         help=f"refuse polygons with more vertices (default {DEFAULT_LIMITS.max_vertices})",
     )
+
+
+def add_selection_options(parser: argparse.ArgumentParser) -> None:
+    """``--types``, ``--immobilizing`` and ``--top``: which grasps to look for and list,
+    the same on every subcommand that lists grasps (``plot`` draws with the same words)."""
+    parser.add_argument(
+        "--types", help="only these grasp types, e.g. 1,2 (default: all six; searched less)"
+    )
+    parser.add_argument(
+        "--immobilizing",
+        action="store_true",
+        help="only the immobilizing grasps (squeezing types 1 and 2, stretching type 1)",
+    )
+    parser.add_argument(
+        "--top",
+        type=bounded_int(0, 10**9),
+        default=0,
+        help="list only the first K grasps of the output order (default 0: all)",
+    )
+
+
+def selection_of(arguments: argparse.Namespace) -> tuple[frozenset[int] | None, str]:
+    """The types to search (None: all) and the stretching choice the options select."""
+    types = None if arguments.types is None else frozenset(type_list(arguments.types))
+    stretching = arguments.stretching
+    if arguments.immobilizing:
+        types = frozenset({1, 2}) if types is None else types & {1, 2}
+        if not types:
+            raise InputError("--immobilizing keeps types 1 and 2: --types leaves none of them")
+        stretching = "none" if stretching == "none" else "immobilizing"
+    return types, stretching
 
 
 def limits_of(arguments: argparse.Namespace) -> Limits:

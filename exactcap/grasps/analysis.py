@@ -38,7 +38,7 @@ from exactcap.grasps.policies import ExactPolicy, FilterStats
 from exactcap.grasps.ranking import order_table
 from exactcap.grasps.table import SHAPES, GraspList, GraspTable
 
-__all__ = ["Analysis", "analyse", "iter_tables"]
+__all__ = ["Analysis", "analyse", "count_grasps", "iter_tables"]
 
 _ALL_TYPES = frozenset(int(t) for t in GraspType)
 #: Ring rows per block: bounds the engine's temporaries (intervals of one block at a time).
@@ -76,23 +76,33 @@ class Analysis:
         Types that were not searched (stretching types left out by ``include_stretching``,
         types left out by ``types``) are not listed rather than counted as zero.
         """
-        kinds = self.table.kind
-        types = self.table.type
-        searched: dict[GraspKind, tuple[GraspType, ...]] = {
-            GraspKind.SQUEEZING: tuple(t for t in GraspType if int(t) in self.types)
-        }
-        if self.include_stretching == "all":
-            searched[GraspKind.STRETCHING] = searched[GraspKind.SQUEEZING]
-        elif self.include_stretching == "immobilizing" and 1 in self.types:
-            searched[GraspKind.STRETCHING] = (GraspType.CONCAVE_CONCAVE,)
-        result: dict[GraspKind, dict[GraspType, int]] = {}
+        return count_grasps([self.table], self.include_stretching, self.types)
+
+
+def count_grasps(
+    tables: Iterable[GraspTable], include_stretching: StretchingChoice, types: frozenset[int]
+) -> dict[GraspKind, dict[GraspType, int]]:
+    """The grasps of ``tables`` (one analysis, maybe streamed) by kind and type, for every
+    type the search covered (see :meth:`Analysis.counts`). O(rows)."""
+    searched: dict[GraspKind, tuple[GraspType, ...]] = {
+        GraspKind.SQUEEZING: tuple(t for t in GraspType if int(t) in types)
+    }
+    if include_stretching == "all":
+        searched[GraspKind.STRETCHING] = searched[GraspKind.SQUEEZING]
+    elif include_stretching == "immobilizing" and 1 in types:
+        searched[GraspKind.STRETCHING] = (GraspType.CONCAVE_CONCAVE,)
+    result: dict[GraspKind, dict[GraspType, int]] = {
+        kind: dict.fromkeys(searched[kind], 0)
+        for kind in (GraspKind.SQUEEZING, GraspKind.STRETCHING)
+        if kind in searched
+    }
+    for table in tables:
         for kind_index, kind in enumerate((GraspKind.SQUEEZING, GraspKind.STRETCHING)):
             if kind in searched:
-                result[kind] = {
-                    t: int(np.count_nonzero((kinds == kind_index) & (types == int(t))))
-                    for t in searched[kind]
-                }
-        return result
+                in_kind = table.kind == kind_index
+                for t in searched[kind]:
+                    result[kind][t] += int(np.count_nonzero(in_kind & (table.type == int(t))))
+    return result
 
 
 def _wanted(

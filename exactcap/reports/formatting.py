@@ -140,6 +140,14 @@ def _json_safe(document: Any) -> Any:
     return document
 
 
+def compact_dumps(document: Any) -> str:
+    """Deterministic one-line JSON (no spaces, insertion key order, non-finite floats as
+    ``null``), as a line of JSON Lines holds it."""
+    return json.dumps(
+        _json_safe(document), separators=(",", ":"), ensure_ascii=False, allow_nan=False
+    )
+
+
 def dumps(document: Any) -> str:
     """Deterministic JSON text (two-space indent, insertion key order, trailing newline)."""
     return json.dumps(_json_safe(document), indent=2, ensure_ascii=False, allow_nan=False) + "\n"

@@ -9,18 +9,21 @@ deterministic. With the whole-polygon openings (``--global``) the tables and doc
 from __future__ import annotations
 
 import io
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from exactcap._version import __version__
 from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.arithmetic.rationals import format_point, format_rational
-from exactcap.geometry.polygon import Point
-from exactcap.grasps.analysis import Analysis
+from exactcap.geometry.polygon import Point, Polygon
+from exactcap.grasps.analysis import Analysis, count_grasps
+from exactcap.grasps.equilibrium import GraspKind
 from exactcap.grasps.intervals import CapturingInterval
-from exactcap.grasps.model import Grasp, features_label
+from exactcap.grasps.model import Grasp, GraspType, StretchingChoice, features_label
+from exactcap.grasps.table import GraspTable
 from exactcap.reports.formatting import (
     TextTable,
+    compact_dumps,
     dumps,
     exact,
     feature_document,
@@ -29,11 +32,12 @@ from exactcap.reports.formatting import (
     printable,
     short_float,
 )
+from exactcap.reports.table_rows import RingTexts, TableRows
 from exactcap.reports.table_writer import (
+    COMPACT,
+    INDENTED,
     JsonPieces,
-    TableRows,
     TextPieces,
-    json_fallback,
     json_texts,
     text_blocks,
 )
@@ -46,6 +50,7 @@ __all__ = [
     "grasp_document",
     "render_report",
     "write_analysis_json",
+    "write_analysis_jsonl",
     "write_report",
 ]
 
@@ -61,50 +66,16 @@ def _where(grasp: Grasp) -> str:
     return " | ".join(_segment(segment) for segment in grasp.family)
 
 
-def _text_cells(analysis: Analysis) -> Iterator[tuple[bool, list[str]]]:
-    """``(ranked, cells)`` for every row in order: the ranked table's cells or the other
-    grasps' table's, from the table's columns
-    (:class:`~exactcap.reports.table_writer.TableRows`; plain vertex pairs of a
-    small-integer frame a block at a time); rows the templates do not cover go through
-    their exact grasp."""
+def _text_cells(analysis: Analysis, limit: int | None = None) -> Iterator[tuple[bool, list[str]]]:
+    """``(ranked, cells)`` for every row in order (:func:`~exactcap.reports.table_writer.
+    text_blocks`); rows the table's values do not cover go through their exact grasp."""
     table, ring = analysis.table, analysis.polygon.ring
-    rows = TableRows(ring, table)
-    label = [f"v{user}" for user in rows.user]
-    edge_label = [f"e{edge}" for edge in rows.user_edge]
-    point = [f"({x}, {y})" for x, y in rows.vertex_texts]
-    pieces = TextPieces(rows)
-    for block, plain in text_blocks(rows, pieces):
-        missing = [position for position, cells in enumerate(plain) if cells is None]
-        computed = dict(zip(missing, rows.rows_at(block, missing), strict=True))
-        for position, cells in enumerate(plain):
-            if cells is not None:
-                yield False, cells
-                continue
-            row = computed[position]
-            if isinstance(row, int):
-                yield _grasp_cells(table.grasp(ring, row), row + 1)
-                continue
-            shape, kind_type, kind, first, second, foot, distance_squared, distance, interval = row
-            if shape == 0:
-                features = f"{label[first]}, {label[second]}"
-                where = f"{point[first]}, {point[second]}"
-            else:
-                features = f"{label[first]}, {edge_label[second]}"
-                where = f"{point[first]}, ({foot[0]}, {foot[1]})"
-            if interval is not None:
-                hi2, hi, width = interval[:3]
-                yield True, [
-                    str(block + position + 1), str(kind_type), features, where,
-                    short_float(distance), short_float(hi), short_float(width),
-                    distance_squared, hi2,
-                ]  # fmt: skip
-            else:
-                immobilizing = kind_type == 1 or (kind == 0 and kind_type == 2)
-                yield False, [
-                    str(kind_type), ("squeezing", "stretching")[kind],
-                    "yes" if immobilizing else "no", features, where, short_float(distance),
-                    distance_squared,
-                ]  # fmt: skip
+    texts = RingTexts(ring)
+
+    def fallback(row: int) -> tuple[bool, list[str]]:
+        return _grasp_cells(table.grasp(ring, row), row + 1)
+
+    yield from text_blocks(TableRows(texts, table), TextPieces(texts), fallback, limit)
 
 
 def _grasp_cells(grasp: Grasp, rank: int) -> tuple[bool, list[str]]:
@@ -147,9 +118,12 @@ def write_report(
     analysis: Analysis,
     write: Callable[[str], Any],
     global_results: GlobalResults | None = None,
+    limit: int | None = None,
 ) -> None:
     """:func:`render_report` in pieces: each table's rows are kept one string each
-    (:class:`~exactcap.reports.formatting.TextTable`) until its widths are known."""
+    (:class:`~exactcap.reports.formatting.TextTable`) until its widths are known. With
+    ``limit``, only the first ``limit`` grasps of the output order are listed (a line
+    says how many more were found); the counts are of every grasp found."""
     polygon = analysis.polygon
     reflex = ", ".join(str(i) for i in polygon.reflex_vertices) or "none"
     lines = [
@@ -163,7 +137,7 @@ def write_report(
     lines.append("")
     ranked = TextTable(["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"])
     others = TextTable(["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"])
-    for is_ranked, cells in _text_cells(analysis):
+    for is_ranked, cells in _text_cells(analysis, limit):
         (ranked if is_ranked else others).add(cells)
     if len(ranked):
         lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
@@ -172,7 +146,6 @@ def write_report(
         lines = []
     else:
         lines.append("No immobilizing squeezing grasp (type 1 or 2).")
-    del ranked
     if global_results is not None:
         from exactcap.reports.cages import global_table
 
@@ -182,6 +155,9 @@ def write_report(
         write("\n".join(lines) + "\n")
         _write_lines(others, write)
         lines = []
+    unlisted = len(analysis.table) - len(ranked) - len(others)
+    if unlisted:
+        lines += ["", f"... and {unlisted} more grasps (--top {limit})"]
     lines.append("")
     for kind, by_type in analysis.counts().items():
         counts = ", ".join(f"type {int(t)}: {count}" for t, count in by_type.items())
@@ -256,25 +232,34 @@ def analysis_document(
     return {**analysis_document_header(analysis), "grasps": grasps}
 
 
-def write_analysis_json(analysis: Analysis, write: Callable[[str], Any]) -> None:
+def json_fallback(document: dict[str, Any]) -> str:
+    """A grasp document the table's values do not cover, laid out as in the list."""
+    return "    " + dumps(document).rstrip("\n").replace("\n", "\n    ")
+
+
+def write_analysis_json(
+    analysis: Analysis, write: Callable[[str], Any], limit: int | None = None
+) -> None:
     """``analyse --json`` in pieces: exactly the text of ``dumps(analysis_document(a))``,
     written from the grasp table (:mod:`exactcap.reports.table_writer`) a block of rows at
-    a time, so memory holds one block. O(1) integer work a row."""
+    a time, so memory holds one block. O(1) integer work a row. With ``limit``, the list
+    holds the first ``limit`` grasps of the output order (the counts are of all)."""
     table, ring = analysis.table, analysis.polygon.ring
     document = analysis_document_header(analysis)
     text = dumps({**document, "grasps": []})
-    if not len(table):
+    if not len(table) or limit == 0:
         write(text)
         return
     cut = text.rindex("[]")
     write(text[:cut] + "[\n")
-    rows = TableRows(ring, table)
+    texts = RingTexts(ring)
 
     def fallback(row: int) -> str:
         return json_fallback(grasp_document(table.grasp(ring, row)))
 
     separator = ""
-    for block in json_texts(rows, JsonPieces(rows), fallback):
+    rows, pieces = TableRows(texts, table), JsonPieces(texts, INDENTED)
+    for block in json_texts(rows, pieces, fallback, limit):
         write(separator + ",\n".join(block))
         separator = ",\n"
     write("\n  ]" + text[cut + 2 :])
@@ -285,8 +270,42 @@ def analysis_document_header(analysis: Analysis) -> dict[str, Any]:
     return {
         "exactcap": __version__,
         "polygon": polygon_summary(analysis.polygon),
-        "counts": {
-            kind.value: {str(int(t)): count for t, count in by_type.items()}
-            for kind, by_type in analysis.counts().items()
-        },
+        "counts": _counts_document(analysis.counts()),
     }
+
+
+def _counts_document(counts: dict[GraspKind, dict[GraspType, int]]) -> dict[str, Any]:
+    return {
+        kind.value: {str(int(t)): count for t, count in by_type.items()}
+        for kind, by_type in counts.items()
+    }
+
+
+def write_analysis_jsonl(
+    polygon: Polygon,
+    tables: Iterable[GraspTable],
+    write: Callable[[str], Any],
+    include_stretching: StretchingChoice,
+    types: frozenset[int],
+) -> None:
+    """``analyse --jsonl``: JSON Lines streamed from tables as the search yields them
+    (:func:`exactcap.grasps.analysis.iter_tables`), in bounded memory: a first line with
+    the version, the polygon and ``"ranked": false`` (grasps come in the order they are
+    found), one line a grasp (the keys of ``--json``), and a last line with the counts."""
+    header = {"exactcap": __version__, "polygon": polygon_summary(polygon), "ranked": False}
+    write(compact_dumps(header) + "\n")
+    ring = polygon.ring
+    texts = RingTexts(ring)
+    pieces = JsonPieces(texts, COMPACT)
+    counts = count_grasps([], include_stretching, types)
+    for table in tables:
+
+        def fallback(row: int, table: GraspTable = table) -> str:
+            return compact_dumps(grasp_document(table.grasp(ring, row)))
+
+        for block in json_texts(TableRows(texts, table), pieces, fallback):
+            write("\n".join(block) + "\n")
+        for kind, by_type in count_grasps([table], include_stretching, types).items():
+            for grasp_type, count in by_type.items():
+                counts[kind][grasp_type] += count
+    write(compact_dumps({"counts": _counts_document(counts)}) + "\n")

@@ -187,3 +187,25 @@ def test_float_engine_has_the_same_shape(capsys: pytest.CaptureFixture[str]) -> 
     assert grasp["interval"]["hi_squared"] == 26.0
     assert main(["analyse", str(EXAMPLE), "--engine", "float"]) == 0
     assert "float64 twin" in capsys.readouterr().out
+
+
+def test_selection_options(capsys: pytest.CaptureFixture[str]) -> None:
+    """--types searches fewer types, --immobilizing only types 1-2 (and stretching 1),
+    --top lists the first K in output order and says how many more were found."""
+    flanged = str(ROOT / "examples" / "flanged-bar.json")
+    code, out, _ = run(capsys, "analyse", flanged, "--immobilizing", "--json")
+    document = json.loads(out)
+    assert code == 0 and all(g["immobilizing"] for g in document["grasps"])
+    assert set(document["counts"]["squeezing"]) == {"1", "2"}
+    code, out, _ = run(capsys, "analyse", flanged, "--types", "5,6", "--json")
+    assert {g["type"] for g in json.loads(out)["grasps"]} <= {5, 6}
+    code, out, _ = run(capsys, "analyse", flanged, "--top", "2")
+    every = run(capsys, "analyse", flanged, "--json")[1]
+    more = len(json.loads(every)["grasps"]) - 2
+    assert f"... and {more} more grasps (--top 2)" in out
+    code, out, _ = run(capsys, "analyse", flanged, "--top", "2", "--json")
+    assert json.loads(out)["grasps"] == json.loads(every)["grasps"][:2]
+    code, _, err = run(capsys, "analyse", flanged, "--jsonl", "--top", "2")
+    assert code == 2 and "unranked" in err
+    code, out, _ = run(capsys, "analyse", flanged, "--radius", "1/10", "--immobilizing", "--json")
+    assert code == 0 and json.loads(out)["others"] == []

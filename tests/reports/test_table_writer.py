@@ -123,3 +123,53 @@ def test_text_cells_match_the_grasp_objects(
     polygon = Polygon(vertices)
     analysis = analyse(polygon, include_stretching=stretching)  # type: ignore[arg-type]
     assert _text_rows(analysis) == reference_report_rows(polygon, stretching)
+
+
+def jsonl_lines(polygon: Polygon, stretching: str, types: frozenset[int]) -> list[str]:
+    from exactcap.grasps.analysis import iter_tables
+    from exactcap.reports.grasps import write_analysis_jsonl
+
+    stream = io.StringIO()
+    tables = iter_tables(polygon, include_stretching=stretching, types=types, chunk_rows=3)  # type: ignore[arg-type]
+    write_analysis_jsonl(polygon, tables, stream.write, stretching, types)  # type: ignore[arg-type]
+    return stream.getvalue().splitlines()
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=list(HealthCheck))
+@given(
+    polygons,
+    st.sampled_from(["immobilizing", "all", "none"]),
+    st.sampled_from([frozenset(range(1, 7)), frozenset({1, 2}), frozenset({3, 5})]),
+)
+def test_json_lines_hold_the_same_grasps_and_counts(
+    vertices: list[tuple[Fraction, Fraction]], stretching: str, types: frozenset[int]
+) -> None:
+    """Streamed in enumeration order (small chunks), the grasp lines are the documents of
+    --json, one each; the header and the counts line say what --json says."""
+    import json
+
+    polygon = Polygon(vertices)
+    lines = jsonl_lines(polygon, stretching, types)
+    header, grasps, counts = json.loads(lines[0]), lines[1:-1], json.loads(lines[-1])
+    document = json.loads(both(polygon, stretching, types)[1])
+    assert header == {"exactcap": document["exactcap"], "polygon": document["polygon"],
+                      "ranked": False}  # fmt: skip
+    assert counts == {"counts": document["counts"]}
+    expected = sorted(
+        json.dumps(g, separators=(",", ":"), ensure_ascii=False) for g in document["grasps"]
+    )
+    assert sorted(grasps) == expected
+
+
+def test_top_lists_the_first_grasps_and_counts_all() -> None:
+    import json
+
+    analysis = analyse(load_polygon(ROOT / "examples" / "flanged-bar.json"))
+    full, top = io.StringIO(), io.StringIO()
+    write_analysis_json(analysis, full.write)
+    write_analysis_json(analysis, top.write, limit=3)
+    whole, first = json.loads(full.getvalue()), json.loads(top.getvalue())
+    assert first["grasps"] == whole["grasps"][:3] and first["counts"] == whole["counts"]
+    none = io.StringIO()
+    write_analysis_json(analysis, none.write, limit=0)
+    assert json.loads(none.getvalue())["grasps"] == []
