@@ -45,19 +45,42 @@ from exactcap.inputs.exact_json import JsonSyntaxError, parse_json
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 from exactcap.inputs.polygon_files import polygon_from_document
 from exactcap.reports.files import LineJournal, refuse_inputs
-from exactcap.reports.grasps import analysis_document
+from exactcap.reports.formatting import compact_dumps
+from exactcap.reports.grasps import compact_analysis
 
-__all__ = ["BatchOptions", "Item", "Summary", "analyse_item", "iter_items", "run_batch"]
+__all__ = [
+    "BatchOptions",
+    "Item",
+    "Record",
+    "Summary",
+    "analyse_item",
+    "iter_items",
+    "record_of",
+    "run_batch",
+]
 
 
 @dataclass(frozen=True, slots=True)
 class BatchOptions:
-    """The analysis options applied to every polygon (as for ``exactcap analyse``)."""
+    """The analysis options applied to every polygon (as for ``exactcap analyse``):
+    ``types`` searched (None: all), ``immobilizing`` only, the first ``top`` listed."""
 
     merge_collinear: bool = False
     stretching: str = "immobilizing"
     limits: Limits = DEFAULT_LIMITS
     radius: Fraction = Fraction(0)  # > 0: disc fingers (the record holds the radius)
+    types: frozenset[int] | None = None
+    immobilizing: bool = False
+    top: int | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Record:
+    """One output record: its key, its status and the JSON Lines line that holds it."""
+
+    key: str
+    status: str
+    line: bytes
 
 
 @dataclass(frozen=True, slots=True)
@@ -184,60 +207,81 @@ def _loaded(item: Item) -> Item:
 
 
 def analyse_item(item: Item, options: BatchOptions) -> dict[str, Any]:
-    """The output record of one input; never raises for bad input (an error record)."""
-    try:
-        if item.path is not None:
-            path = Path(item.path)
-            options.limits.check_size(path.stat().st_size)
-            raw = path.read_bytes()
-            try:
-                text = raw.decode("utf-8")
-            except UnicodeDecodeError as error:
-                raise InputError(f"not UTF-8 text (byte {error.start})") from None
-        else:
-            item = _loaded(item)
-            assert item.text is not None
-            options.limits.check_size(len(item.text))
-            try:
-                text = item.text.encode("utf-8").decode("utf-8")
-            except UnicodeEncodeError:
-                raise InputError("not UTF-8 text") from None
-        try:
-            document = parse_json(text, options.limits)
-        except JsonSyntaxError as error:
-            if item.path is None:  # one line of a JSON Lines file: the key names the line
-                raise InputError(error.in_one_line()) from None
-            raise
-        polygon = polygon_from_document(
-            document,
-            merge_collinear=options.merge_collinear,
-            default_name=Path(item.key).stem if item.path else None,
-            limits=options.limits,
-        )
-        if options.radius > 0:
-            from exactcap.discs.grasps import analyse_disc
-            from exactcap.reports.discs import disc_document
+    """The output record of one input as a dict; never raises for bad input (an error
+    record). The batch itself writes :func:`record_of`'s line, which holds this record."""
+    loaded: dict[str, Any] = json.loads(record_of(item, options).line)
+    return loaded
 
-            discs = analyse_disc(
-                polygon, options.radius, include_stretching=options.stretching != "none"
-            )
-            return {"key": item.key, "status": "ok", "result": disc_document(discs)}
-        analysis = analyse(polygon, include_stretching=options.stretching)  # type: ignore[arg-type]
-        return {"key": item.key, "status": "ok", "result": analysis_document(analysis)}
+
+def record_of(item: Item, options: BatchOptions) -> Record:
+    """The output record of one input, laid out as its line; never raises for bad input.
+
+    An ``"ok"`` record's result is written from the grasp table (the text of ``analyse
+    --json`` on one line, :func:`exactcap.reports.grasps.compact_analysis`).
+    """
+    key = json.dumps(item.key, ensure_ascii=False)
+    try:
+        result = _result(item, options)
     except (ExactcapError, OSError) as error:
         message = str(error) if isinstance(error, ExactcapError) else f"cannot read: {error}"
-        return {"key": item.key, "status": "error", "error": " ".join(message.split())}
+        return _error_record(item.key, " ".join(message.split()))
     except (MemoryError, RecursionError) as error:
-        return {
-            "key": item.key,
-            "status": "error",
-            "error": f"resources exhausted: {type(error).__name__}",
-        }
+        return _error_record(item.key, f"resources exhausted: {type(error).__name__}")
+    line = f'{{"key":{key},"status":"ok","result":{result}}}\n'
+    return Record(item.key, "ok", line.encode("utf-8", errors="surrogateescape"))
+
+
+def _error_record(key: str, message: str) -> Record:
+    document = {"key": key, "status": "error", "error": message}
+    return Record(key, "error", _record_line(document))
+
+
+def _result(item: Item, options: BatchOptions) -> str:
+    """The result of one input as one line of JSON; raises for bad input."""
+    if item.path is not None:
+        path = Path(item.path)
+        options.limits.check_size(path.stat().st_size)
+        raw = path.read_bytes()
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as error:
+            raise InputError(f"not UTF-8 text (byte {error.start})") from None
+    else:
+        item = _loaded(item)
+        assert item.text is not None
+        options.limits.check_size(len(item.text))
+        try:
+            text = item.text.encode("utf-8").decode("utf-8")
+        except UnicodeEncodeError:
+            raise InputError("not UTF-8 text") from None
+    try:
+        document = parse_json(text, options.limits)
+    except JsonSyntaxError as error:
+        if item.path is None:  # one line of a JSON Lines file: the key names the line
+            raise InputError(error.in_one_line()) from None
+        raise
+    polygon = polygon_from_document(
+        document,
+        merge_collinear=options.merge_collinear,
+        default_name=Path(item.key).stem if item.path else None,
+        limits=options.limits,
+    )
+    if options.radius > 0:
+        from exactcap.discs.grasps import analyse_disc, select_grasps
+        from exactcap.reports.discs import disc_document
+
+        discs = analyse_disc(
+            polygon, options.radius, include_stretching=options.stretching != "none"
+        )
+        if options.types is not None or options.immobilizing or options.top:
+            discs = select_grasps(discs, options.types, options.immobilizing, options.top)
+        return compact_dumps(disc_document(discs))
+    analysis = analyse(polygon, include_stretching=options.stretching, types=options.types)  # type: ignore[arg-type]
+    return compact_analysis(analysis, options.top)
 
 
 def _record_line(record: dict[str, Any]) -> bytes:
-    text = json.dumps(record, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
-    return (text + "\n").encode("utf-8")
+    return (compact_dumps(record) + "\n").encode("utf-8")
 
 
 #: The start of every record line this module writes: its key (a JSON string) and status.
@@ -282,8 +326,8 @@ class _Output:
             os.replace(journal.path, journal.partial)
         return len(heads)
 
-    def append(self, record: dict[str, Any]) -> None:
-        self.journal.append(_record_line(record))
+    def append(self, record: Record) -> None:
+        self.journal.append(record.line)
 
     def close(self, finished: bool) -> None:
         """Sync the journal; rename it to the output when every record is in."""
@@ -343,7 +387,7 @@ def run_batch(
             results = _dask(todo, options, workers, scheduler, scheduler_timeout)
         for record in results:
             out.append(record)
-            if record["status"] == "ok":
+            if record.status == "ok":
                 summary.done += 1
             else:
                 summary.failed += 1
@@ -359,11 +403,11 @@ def run_batch(
 
 def _in_order(
     todo: list[Item], submit: Callable[[Item], Any], wait_any: Callable[[set[Any]], set[Any]],
-    result_of: Callable[[Any], dict[str, Any]], window: int,
-) -> Iterator[dict[str, Any]]:  # fmt: skip
+    result_of: Callable[[Any], Record], window: int,
+) -> Iterator[Record]:  # fmt: skip
     """Run tasks with at most ``window`` in flight and yield records in input order."""
     pending: dict[Any, int] = {}
-    finished: dict[int, dict[str, Any]] = {}
+    finished: dict[int, Record] = {}
     next_submit = next_yield = 0
     while next_yield < len(todo):
         while next_submit < len(todo) and len(pending) + len(finished) < window:
@@ -377,9 +421,7 @@ def _in_order(
             next_yield += 1
 
 
-def _process_pool(
-    todo: list[Item], options: BatchOptions, workers: int | None
-) -> Iterator[dict[str, Any]]:
+def _process_pool(todo: list[Item], options: BatchOptions, workers: int | None) -> Iterator[Record]:
     """A local process pool; a pool broken by a dying worker is replaced, its tasks retried.
 
     Every task that was in the broken pool is resubmitted once to a fresh pool; a task that
@@ -400,10 +442,10 @@ def _process_pool(
     def submit(item: Item) -> Any:
         executor = pool[0]
         try:
-            future = executor.submit(analyse_item, _loaded(item), options)
+            future = executor.submit(record_of, _loaded(item), options)
         except concurrent.futures.process.BrokenProcessPool:
             executor = fresh_pool(executor)
-            future = executor.submit(analyse_item, _loaded(item), options)
+            future = executor.submit(record_of, _loaded(item), options)
         owner[future] = (item, executor)
         return future
 
@@ -411,22 +453,20 @@ def _process_pool(
         done, _ = concurrent.futures.wait(futures, return_when=concurrent.futures.FIRST_COMPLETED)
         return done
 
-    def result_of(future: Any) -> dict[str, Any]:
+    def result_of(future: Any) -> Record:
         item, executor = owner.pop(future)
         while True:
             try:
-                record: dict[str, Any] = future.result()
+                record: Record = future.result()
                 return record
             except concurrent.futures.process.BrokenProcessPool:
                 attempts[item.key] = attempts.get(item.key, 0) + 1
                 if attempts[item.key] >= 2:
-                    return {
-                        "key": item.key,
-                        "status": "error",
-                        "error": "the worker analysing it died twice (memory or a crash)",
-                    }
+                    return _error_record(
+                        item.key, "the worker analysing it died twice (memory or a crash)"
+                    )
                 executor = fresh_pool(executor)
-                future = executor.submit(analyse_item, _loaded(item), options)
+                future = executor.submit(record_of, _loaded(item), options)
 
     try:
         yield from _in_order(todo, submit, wait_any, result_of, window=4 * count)
@@ -440,7 +480,7 @@ def _dask(
     workers: int | None,
     scheduler: str | None,
     timeout: float,
-) -> Iterator[dict[str, Any]]:
+) -> Iterator[Record]:
     try:
         from dask.distributed import Client, LocalCluster, wait
     except ImportError:
@@ -464,7 +504,7 @@ def _dask(
             ) from None
 
     def submit(item: Item) -> Any:
-        return client.submit(analyse_item, _loaded(item), options, pure=False)
+        return client.submit(record_of, _loaded(item), options, pure=False)
 
     def wait_any(futures: set[Any]) -> set[Any]:
         return set(wait(list(futures), return_when="FIRST_COMPLETED").done)

@@ -136,9 +136,7 @@ def _run_disc(
     arguments: argparse.Namespace,
     types: frozenset[int] | None,
 ) -> int:
-    import dataclasses
-
-    from exactcap.discs.grasps import analyse_disc
+    from exactcap.discs.grasps import analyse_disc, select_grasps
     from exactcap.reports.discs import disc_document, render_disc_report
     from exactcap.reports.formatting import dumps
 
@@ -148,14 +146,7 @@ def _run_disc(
         )
     analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
     if types is not None or arguments.immobilizing or arguments.top:
-        grasps = [g for g in analysis.grasps if types is None or g.type in types]
-        others = [] if arguments.immobilizing else [
-            g for g in analysis.others if types is None or g.type in types
-        ]  # fmt: skip
-        if arguments.top:
-            others = others[: max(0, arguments.top - len(grasps))]
-            grasps = grasps[: arguments.top]
-        analysis = dataclasses.replace(analysis, grasps=tuple(grasps), others=tuple(others))
+        analysis = select_grasps(analysis, types, arguments.immobilizing, arguments.top or None)
     if arguments.json:
         sys.stdout.write(dumps(disc_document(analysis)))
     else:

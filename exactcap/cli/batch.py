@@ -10,10 +10,12 @@ from exactcap.cli.common import (
     Commands,
     add_max_vertices_option,
     add_radius_option,
+    add_selection_options,
     add_stretching_option,
     bounded_int,
     limits_of,
     seconds,
+    selection_of,
 )
 from exactcap.errors import InputError
 
@@ -71,6 +73,7 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         help="merge straight (collinear) vertices instead of refusing them",
     )
     add_stretching_option(batch_parser)
+    add_selection_options(batch_parser)
     add_max_vertices_option(batch_parser)
     add_radius_option(batch_parser, "finger radius as for analyse (default 0: point fingers)")
     batch_parser.add_argument(
@@ -90,11 +93,15 @@ def run(arguments: argparse.Namespace) -> int:
         raise InputError("--engine is the old name of --executor: give one of them")
     if arguments.scheduler is not None and (arguments.executor or arguments.engine) != "dask":
         raise InputError("--scheduler is a Dask scheduler: add --executor dask")
+    types, stretching = selection_of(arguments)
     options = BatchOptions(
         merge_collinear=arguments.merge_collinear,
-        stretching=arguments.stretching,
+        stretching=stretching,
         limits=limits_of(arguments),
         radius=arguments.radius,
+        types=types,
+        immobilizing=arguments.immobilizing,
+        top=arguments.top or None,
     )
     summary = run_batch(
         arguments.input,

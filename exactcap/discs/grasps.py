@@ -31,6 +31,7 @@ number of exact surd signs (mostly decided by the interval filter).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass
 from fractions import Fraction
@@ -48,6 +49,7 @@ __all__ = [
     "DiscInterval",
     "analyse_disc",
     "analyse_grown",
+    "select_grasps",
 ]
 
 Coordinate = Surd | Fraction
@@ -122,6 +124,24 @@ class DiscAnalysis:
     def radius(self) -> Fraction:
         """The finger radius."""
         return self.boundary.radius
+
+
+def select_grasps(
+    analysis: DiscAnalysis,
+    types: frozenset[int] | None = None,
+    immobilizing: bool = False,
+    top: int | None = None,
+) -> DiscAnalysis:
+    """The grasps to list: of the given types, only the immobilizing ones, the first
+    ``top`` (immobilizing ones first, as the analysis orders them). O(g)."""
+    grasps = [g for g in analysis.grasps if types is None or g.type in types]
+    others = (
+        [] if immobilizing else [g for g in analysis.others if types is None or g.type in types]
+    )
+    if top is not None:
+        others = others[: max(0, top - len(grasps))]
+        grasps = grasps[:top]
+    return dataclasses.replace(analysis, grasps=tuple(grasps), others=tuple(others))
 
 
 def analyse_disc(

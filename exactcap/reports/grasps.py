@@ -47,6 +47,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "analysis_document",
+    "compact_analysis",
     "grasp_document",
     "render_report",
     "write_analysis_json",
@@ -279,6 +280,24 @@ def _counts_document(counts: dict[GraspKind, dict[GraspType, int]]) -> dict[str,
         kind.value: {str(int(t)): count for t, count in by_type.items()}
         for kind, by_type in counts.items()
     }
+
+
+def compact_analysis(analysis: Analysis, limit: int | None = None) -> str:
+    """The analysis document as one line (``separators=(",", ":")``, non-finite floats as
+    ``null``): what a batch record holds as its ``"result"``, written from the grasp table
+    (the same text as ``compact_dumps(analysis_document(a))``). O(1) integer work a row."""
+    table, ring = analysis.table, analysis.polygon.ring
+    text = compact_dumps({**analysis_document_header(analysis), "grasps": []})
+    if not len(table) or limit == 0:
+        return text
+    texts = RingTexts(ring)
+
+    def fallback(row: int) -> str:
+        return compact_dumps(grasp_document(table.grasp(ring, row)))
+
+    rows, pieces = TableRows(texts, table), JsonPieces(texts, COMPACT)
+    blocks = [",".join(block) for block in json_texts(rows, pieces, fallback, limit)]
+    return text[:-2] + ",".join(blocks) + "]}"
 
 
 def write_analysis_jsonl(

@@ -15,6 +15,7 @@ import pytest
 from benchmarks.polygons import random_star_polygon
 from exactcap.batch import BatchOptions, Item, analyse_item, iter_items, run_batch
 from exactcap.cli import main
+from tests.helpers import NOTCHED_RECTANGLE as NOTCHED
 from tests.helpers import ROOT
 
 
@@ -217,3 +218,42 @@ def test_a_full_disk_is_a_clean_error(
     assert main(["batch", str(tmp_path / "in"), "-o", str(out), "--workers", "1"]) == 1
     run_batch(tmp_path / "in", tmp_path / "reference.jsonl", workers=1)
     assert out.read_bytes() == (tmp_path / "reference.jsonl").read_bytes()
+
+
+def test_records_are_the_documents_of_analyse(tmp_path: Path) -> None:
+    """Each ok record's result is --json's document (the table writer, compact), and the
+    line is what json.dumps of the record writes; floats beyond the double range (which
+    once crashed the batch) are null, as in --json."""
+    from exactcap.batch import record_of
+    from exactcap.grasps.analysis import analyse
+    from exactcap.inputs.polygon_files import load_polygon
+    from exactcap.reports.formatting import compact_dumps
+    from exactcap.reports.grasps import analysis_document
+
+    big = 2**1100
+    (tmp_path / "huge.json").write_text(
+        json.dumps({"vertices": [[x * big, y * big] for x, y in NOTCHED]})
+    )
+    for path in [*sorted((ROOT / "examples").glob("*.json")), tmp_path / "huge.json"]:
+        if path.name.endswith(".grasps.json"):
+            continue
+        record = record_of(Item(path.name, str(path), None), BatchOptions(stretching="all"))
+        expected = {"key": path.name, "status": "ok"}
+        try:
+            analysis = analyse(load_polygon(path), include_stretching="all")
+            expected["result"] = analysis_document(analysis)
+        except Exception:  # a polygon the batch refuses: an error record
+            assert record.status == "error"
+            continue
+        assert record.line == (compact_dumps(expected) + "\n").encode()
+
+
+def test_batch_selection_options(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    dataset(tmp_path / "in", 3, bad_every=100)
+    out = tmp_path / "out.jsonl"
+    argv = ["batch", str(tmp_path / "in"), "-o", str(out), "--workers", "1", "--no-progress"]
+    assert main([*argv, "--immobilizing", "--top", "3"]) == 0
+    for record in records(out):
+        grasps = record["result"]["grasps"]
+        assert len(grasps) <= 3 and all(g["immobilizing"] for g in grasps)
+        assert set(record["result"]["counts"]["squeezing"]) == {"1", "2"}
