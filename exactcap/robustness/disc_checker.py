@@ -39,7 +39,15 @@ from exactcap.discs.grown import build_grown_boundary
 from exactcap.errors import ExactcapError
 from exactcap.geometry.polygon import Polygon
 
-__all__ = ["DiscCheckReport", "DiscGraspCheck", "Flip", "check_disc", "scope_text"]
+__all__ = [
+    "DiscCheckReport",
+    "DiscGraspCheck",
+    "DiscRuns",
+    "Flip",
+    "check_disc",
+    "run_disc_twin",
+    "scope_text",
+]
 
 Verdict = Literal["certified", "fragile", "wrong"]
 
@@ -97,10 +105,28 @@ class DiscCheckReport:
         return 0 if clean else 1
 
 
-def check_disc(
-    polygon: Polygon, radius: object, *, include_stretching: bool = True
-) -> DiscCheckReport:
-    """Run the exact analysis and the float twin with discs of radius ``radius``; compare."""
+@dataclass(frozen=True)
+class DiscRuns:
+    """The exact analysis and the float twin of one polygon, with every sign each took.
+
+    ``twin`` is None when the float twin failed (``failure`` says how). The two decision
+    lists are in the order taken; within a scope they follow the same code path until the
+    first sign that differs.
+    """
+
+    exact: DiscAnalysis
+    twin: DiscAnalysis | None
+    failure: str | None
+    exact_decisions: list[ExactDecision]
+    twin_decisions: list[Decision]
+
+
+def run_disc_twin(polygon: Polygon, radius: object, *, include_stretching: bool = True) -> DiscRuns:
+    """The exact analysis (logging its signs) and the float twin on the nearest doubles.
+
+    Both run without the bounding-box prefilters, so they take their signs in the same
+    order. Cost: two analyses of the grown boundary without prefilters.
+    """
     r = to_rational(radius)
     tower = SqrtTower()
     tower.record_decisions()
@@ -121,16 +147,27 @@ def check_disc(
     except (ExactcapError, ZeroDivisionError, ValueError, OverflowError) as error:
         failure = f"the float twin failed: {error}"
     assert tower.decisions is not None
-    flips = _flips(tower.decisions, context.decisions)
-    uncertified_scopes = {d.scope for d in context.decisions if not d.certified}
+    return DiscRuns(exact, twin, failure, tower.decisions, context.decisions)
+
+
+def check_disc(
+    polygon: Polygon, radius: object, *, include_stretching: bool = True
+) -> DiscCheckReport:
+    """Run the exact analysis and the float twin with discs of radius ``radius``; compare."""
+    r = to_rational(radius)
+    runs = run_disc_twin(polygon, r, include_stretching=include_stretching)
+    exact, twin, failure = runs.exact, runs.twin, runs.failure
+    exact_boundary = exact.boundary
+    flips = _flips(runs.exact_decisions, runs.twin_decisions)
+    uncertified_scopes = {d.scope for d in runs.twin_decisions if not d.certified}
     report = DiscCheckReport(
         polygon.name,
         r,
         len(exact_boundary.pieces),
         None if twin is None else len(twin.boundary.pieces),
         failure,
-        len(context.decisions),
-        sum(not d.certified for d in context.decisions),
+        len(runs.twin_decisions),
+        sum(not d.certified for d in runs.twin_decisions),
         flips.get(("grown boundary",)),
     )
     exact_items = _items(exact)
@@ -143,7 +180,7 @@ def check_disc(
         )  # fmt: skip
     if twin is not None:
         report.ranking_inversions = _inversions(exact, twin)
-    report.undecided = [d for d in context.decisions if not d.certified]
+    report.undecided = [d for d in runs.twin_decisions if not d.certified]
     return report
 
 

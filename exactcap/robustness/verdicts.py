@@ -33,7 +33,7 @@ from exactcap.robustness.decision_records import DecisionRecord
 from exactcap.robustness.float_twin import FloatAnalysis, FloatGrasp
 from exactcap.robustness.twin_ring import FeatureIdentity, TwinRing, feature_identity
 
-__all__ = ["GraspCheck", "IntervalError", "Verdict", "grasp_checks"]
+__all__ = ["GraspCheck", "IntervalError", "Verdict", "deciding_records", "grasp_checks"]
 
 Verdict = Literal["certified", "fragile", "wrong"]
 
@@ -94,7 +94,7 @@ def _grasp_check(
     else:
         assert float_grasp is not None
         features = ring.float_features(float_grasp)
-    decisions = _deciding(ring, features, kind)
+    decisions = deciding_records(ring, features, kind)
     exact_type = exact_grasp.type if exact_grasp is not None else None
     float_type = float_grasp.type if float_grasp is not None else None
     interval = None
@@ -109,7 +109,7 @@ def _grasp_check(
     return GraspCheck(kind, features, exact_type, float_type, verdict, tuple(decisions), interval)
 
 
-def _deciding(
+def deciding_records(
     ring: TwinRing, features: tuple[Feature, Feature], kind: GraspKind
 ) -> list[DecisionRecord]:
     """The decisions that make these features a grasp of this kind, on the twin's ring."""
