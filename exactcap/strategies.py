@@ -5,6 +5,8 @@
 """
 
 from exactcap.robustness.strategies import (
+    ORIENTATIONS,
+    Orientation,
     collinear_decimal_polygons,
     cone_ray_polygons,
     feet_at_edge_ends,
@@ -18,6 +20,8 @@ from exactcap.robustness.strategies import (
 )
 
 __all__ = [
+    "ORIENTATIONS",
+    "Orientation",
     "collinear_decimal_polygons",
     "cone_ray_polygons",
     "feet_at_edge_ends",

@@ -29,9 +29,10 @@ FACADES = {
         "exactcap.robustness.fuzz",
     ),
     "exactcap.strategies": (
-        ["collinear_decimal_polygons", "cone_ray_polygons", "feet_at_edge_ends",
-         "kettner_polygons", "near_degenerate_polygons", "notched_rectangles",
-         "scaled_polygons", "simple_polygons", "staircase_polygons", "star_polygons"],
+        ["ORIENTATIONS", "Orientation", "collinear_decimal_polygons", "cone_ray_polygons",
+         "feet_at_edge_ends", "kettner_polygons", "near_degenerate_polygons",
+         "notched_rectangles", "scaled_polygons", "simple_polygons", "staircase_polygons",
+         "star_polygons"],
         "exactcap.robustness.strategies",
     ),
     "exactcap.verify": (["FORMAT", "VerificationError", "main", "verify"],
