@@ -6,20 +6,34 @@ lives in :mod:`exactcap.robustness.fuzz` (hypothesis needed: ``pip install '.[fu
 
 from exactcap.robustness.fuzz import (
     FAMILIES,
+    Comparison,
     Disagreement,
+    Evidence,
+    Finding,
     FuzzReport,
+    MalformedOutputError,
+    assert_agrees,
+    compare,
     exact_function,
     fuzz,
     load_function,
+    replay,
     twin_function,
 )
 
 __all__ = [
     "FAMILIES",
+    "Comparison",
     "Disagreement",
+    "Evidence",
+    "Finding",
     "FuzzReport",
+    "MalformedOutputError",
+    "assert_agrees",
+    "compare",
     "exact_function",
     "fuzz",
     "load_function",
+    "replay",
     "twin_function",
 ]

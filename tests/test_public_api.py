@@ -24,8 +24,9 @@ from tests.helpers import ROOT
 FACADES = {
     "exactcap.analysis": (["Analysis", "analyse", "iter_tables"], "exactcap.grasps.analysis"),
     "exactcap.fuzz": (
-        ["FAMILIES", "Disagreement", "FuzzReport", "exact_function", "fuzz", "load_function",
-         "twin_function"],
+        ["FAMILIES", "Comparison", "Disagreement", "Evidence", "Finding", "FuzzReport",
+         "MalformedOutputError", "assert_agrees", "compare", "exact_function", "fuzz",
+         "load_function", "replay", "twin_function"],
         "exactcap.robustness.fuzz",
     ),
     "exactcap.strategies": (

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
-from exactcap.cli.common import EXIT_OK, Commands, type_list
+from exactcap.cli.common import EXIT_OK, Commands, radius_option, type_list
 from exactcap.errors import InputError
 
 __all__ = ["add_parser", "run"]
+
+EXIT_FOUND = 1
 
 
 def add_parser(commands: Commands) -> argparse.ArgumentParser:
@@ -16,11 +20,14 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "fuzz",
         help="fuzz a float grasp function against the exact core",
         description=(
-            "Fuzz MODULE:FUNCTION, a function from a list of (x, y) floats to a list of "
-            "grasps ({'type': 1, 'features': [{'vertex': 2}, {'vertex': 7}]}, see "
-            "exactcap.fuzz), against the exact core; print the shrunk counterexample with "
-            "the exact reason. Exit status 0 when nothing was found, 1 when a disagreement "
-            "was found."
+            "Fuzz MODULE:FUNCTION, a function from a list of (x, y) floats (and, with "
+            "--radius, the radius as a float) to a list of grasps ({'type': 1, 'features': "
+            "[{'vertex': 2}, {'vertex': 7}]}, see exactcap.fuzz), against the exact core. "
+            "Each disagreement is decisive (beyond the float error bound: a logic bug) or "
+            "within rounding; the search goes on until a decisive one or a failure of the "
+            "function (an exception, malformed output) and prints each shrunk "
+            "counterexample as an exact polygon file. Exit status 0 when nothing was found, "
+            "1 when something was (or most polygons had to be skipped), 2 on bad usage."
         ),
     )
     fuzz_parser.add_argument("function", metavar="MODULE:FUNCTION")
@@ -29,16 +36,47 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
     fuzz_parser.add_argument("--oracle", choices=["doubles", "exact-input"], default="doubles")
     fuzz_parser.add_argument("--types", default="1,2", help="grasp types to compare, e.g. 1,2")
     fuzz_parser.add_argument(
-        "--kinds", default="squeezing", help="kinds to compare: squeezing, stretching or both"
+        "--kinds",
+        default="squeezing",
+        help="kinds to compare: squeezing, stretching or both (default squeezing)",
     )
-    fuzz_parser.add_argument("--seed", type=int, default=0)
+    fuzz_parser.add_argument(
+        "--radius", default="0", help="disc finger radius (exact rational; default 0: points)"
+    )
+    fuzz_parser.add_argument("--seed", type=int, default=0, help="pins the run (default 0)")
+    fuzz_parser.add_argument(
+        "--allow-rounding",
+        action="store_true",
+        help="exit 0 when every disagreement is within rounding",
+    )
+    fuzz_parser.add_argument(
+        "--save", metavar="DIR", help="write the counterexamples and report.json into DIR"
+    )
+    fuzz_parser.add_argument(
+        "--replay",
+        metavar="FILE",
+        help="compare the function on one saved counterexample instead of searching",
+    )
+    fuzz_parser.add_argument("--json", action="store_true", help="machine-readable report")
     return fuzz_parser
 
 
+def _kinds(text: str) -> list[str]:
+    kinds = text.split(",")
+    if kinds == ["both"]:
+        return ["squeezing", "stretching"]
+    if not kinds or not set(kinds) <= {"squeezing", "stretching"}:
+        raise InputError(f"--kinds takes squeezing, stretching or both, got {text!r}")
+    return kinds
+
+
 def run(arguments: argparse.Namespace) -> int:
-    """Fuzz the user's function; print the report."""
+    """Fuzz the user's function (or replay one counterexample); print the report."""
     try:
-        from exactcap.robustness.fuzz import FAMILIES, fuzz, load_function
+        from hypothesis import settings
+
+        from exactcap.reports.formatting import dumps
+        from exactcap.robustness.fuzz import FAMILIES, fuzz, load_function, replay
     except ImportError as error:
         raise InputError(str(error)) from None
 
@@ -48,19 +86,42 @@ def run(arguments: argparse.Namespace) -> int:
         )
     if arguments.max_examples < 1:
         raise InputError(f"--max-examples must be at least 1, got {arguments.max_examples}")
-    types = type_list(arguments.types)
-    kinds = arguments.kinds.split(",")
-    if not set(kinds) <= {"squeezing", "stretching"}:
-        raise InputError(f"--kinds takes squeezing and/or stretching, got {arguments.kinds!r}")
+    options = {
+        "types": type_list(arguments.types),
+        "kinds": _kinds(arguments.kinds),
+        "radius": radius_option(arguments.radius),
+        "oracle": arguments.oracle,
+    }
     function = load_function(arguments.function)
+    if arguments.replay is not None:
+        comparison = replay(function, Path(arguments.replay), **options)
+        print(comparison if comparison.status != "agree" else comparison.summary())
+        return EXIT_OK if comparison else EXIT_FOUND
     report = fuzz(
         function,
         polygons=FAMILIES[arguments.family](),
+        settings=settings(database=None, deadline=None),
         max_examples=arguments.max_examples,
-        oracle=arguments.oracle,
-        types=types,
-        kinds=kinds,
         seed=arguments.seed,
+        allow_rounding=arguments.allow_rounding,
+        save=arguments.save,
+        **options,
     )
-    print(report)
-    return 1 if report.found else EXIT_OK
+    if arguments.json:
+        sys.stdout.write(dumps(report.document()))
+    else:
+        print(report)
+        if report.saved:
+            replay_line = f"{arguments.function} --replay {report.saved[0]} {_flags(arguments)}"
+            print(f"replay: exactcap fuzz {replay_line}")
+    return EXIT_OK if report else EXIT_FOUND
+
+
+def _flags(arguments: argparse.Namespace) -> str:
+    """The options that change a comparison, as given (for the replay line)."""
+    flags = [f"--types {arguments.types}", f"--kinds {arguments.kinds}"]
+    if arguments.radius != "0":
+        flags.append(f"--radius {arguments.radius}")
+    if arguments.oracle != "doubles":
+        flags.append(f"--oracle {arguments.oracle}")
+    return " ".join(flags)
