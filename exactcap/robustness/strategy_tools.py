@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from fractions import Fraction
-from typing import Literal
+from typing import Any, Literal
 
 from hypothesis import strategies as st
 from hypothesis.errors import InvalidArgument
@@ -109,22 +109,23 @@ def _clockwise(vertices: Vertices) -> Vertices:
     return reversed_vertices(_counterclockwise(vertices))
 
 
-def _either(drawn: tuple[bool, Vertices]) -> Vertices:
-    clockwise, vertices = drawn
-    return _clockwise(vertices) if clockwise else _counterclockwise(vertices)
-
-
 def oriented(
     strategy: st.SearchStrategy[Vertices], orientation: Orientation
 ) -> st.SearchStrategy[Vertices]:
-    """``strategy``'s polygons in the requested orientation (see the module docstring)."""
-    if orientation == "counterclockwise":
-        return strategy.map(_counterclockwise)
-    if orientation == "clockwise":
-        return strategy.map(_clockwise)
-    # The orientation is drawn first: drawn after the polygon, hypothesis's generation
-    # left it counter-clockwise in up to 85% of the draws of some families.
-    return st.tuples(st.booleans(), strategy).map(_either)
+    """``strategy``'s polygons in the requested orientation (see the module docstring).
+
+    The orientation is drawn first and applied inside one composite draw: drawn after the
+    polygon, or applied by an outer ``map``, hypothesis's generation left some families
+    counter-clockwise, or at their simplest polygon, in most draws.
+    """
+
+    @st.composite
+    def build(draw: Callable[[st.SearchStrategy[Any]], Any]) -> Vertices:
+        clockwise = orientation == "clockwise" or (orientation == "any" and draw(st.booleans()))
+        vertices: Vertices = draw(strategy)
+        return _clockwise(vertices) if clockwise else _counterclockwise(vertices)
+
+    return build()
 
 
 def _half_plane(x: int, y: int) -> int:

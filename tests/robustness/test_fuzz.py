@@ -205,7 +205,9 @@ base = exact_function()
 def f(vertices):
     seen.append(repr(vertices))
     return base(vertices)
-fuzz(f, max_examples=60, seed={seed}, settings=settings(database=None))
+settings.register_profile("pinned", database=None, deadline=None)
+settings.load_profile("pinned")
+fuzz(f, max_examples=60, seed={seed})
 print(hashlib.sha256("".join(seen).encode()).hexdigest())
 """
 

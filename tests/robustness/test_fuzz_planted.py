@@ -4,17 +4,19 @@ each found within a stated example budget (seed 0; family "all", the default, un
 | implementation                | budget        | expected finding                            |
 |-------------------------------|---------------|---------------------------------------------|
 | careful, strict (no bug)      | 300           | within rounding only, never decisive        |
-| tolerance eps = 1e-9          | 100, "scaled" | decisive: a grasp missed, a value <= 1e-9   |
+| tolerance eps = 1e-9          | 100, scaled   | decisive: a grasp missed, a value <= 1e-9   |
 | `>=` at cone boundaries       | 50            | decisive: an extra grasp on an exact tie    |
 | counter-clockwise input only  | 50            | decisive, on a clockwise polygon            |
 | no foot-in-edge test          | 50            | decisive: an extra type 2, foot outside     |
-| naive constructions           | 100           | a disagreement (mostly within rounding)     |
+| naive constructions           | 50, cone-ray  | a disagreement (mostly within rounding)     |
 | exactcap's float twin         | 300           | within rounding only (proven: it computes   |
 |                               |               | the very expressions the verdicts judge)    |
 
 and no report at all in 10,000 examples for the same search in exact arithmetic on the
 doubles (slow suite). Measured over seeds 0 to 4 (examples to the first decisive one):
-eps on "scaled" 5-80, `>=` 3-16, counter-clockwise only 3-8, no foot test 2-3.
+eps on "scaled" 5-59, `>=` 3-20, counter-clockwise only 3-8, no foot test 2-3; the naive
+constructions on "cone-ray" 1-9 to a first disagreement (a decisive one in 3 of 5 seeds,
+by example 85).
 """
 
 from __future__ import annotations
@@ -109,9 +111,9 @@ def test_missing_foot_test_claims_feet_outside_the_edge() -> None:
 
 
 def test_naive_constructions_are_caught() -> None:
-    report = run(lambda v: paper_grasps(v, Bugs(naive=True)), 100)
+    report = run(lambda v: paper_grasps(v, Bugs(naive=True)), 50, "cone-ray")
     assert not report and report.findings
-    assert all(f.examples <= 100 for f in report.findings)
+    assert all(f.examples <= 50 for f in report.findings)
 
 
 @pytest.mark.slow
