@@ -5,14 +5,17 @@ Usage: ``python -m benchmarks.bench_fuzz [--seeds 5] [--max-examples 1000] [--or
 For each family and seed, runs :func:`exactcap.fuzz.fuzz` on the float twin (squeezing
 grasps of the ``--types`` given, 1 and 2 by default) and prints the median and range of
 the number of examples and the seconds to the first disagreement (shrinking excluded),
-and how many seeds found one within the budget. Random families are general position; the others are
-the near-degenerate ones of :mod:`exactcap.strategies`.
+and how many seeds found one within the budget. The twin's disagreements are all within
+rounding, so every run also searches its whole budget for a decisive one. Random families
+are general position; the others are the near-degenerate ones of :mod:`exactcap.strategies`.
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
+
+from hypothesis import settings
 
 from exactcap.fuzz import FAMILIES, fuzz, twin_function
 
@@ -37,16 +40,17 @@ def main() -> None:
             report = fuzz(
                 twin_function(),
                 polygons=FAMILIES[family](),
+                settings=settings(database=None, deadline=None),
                 max_examples=arguments.max_examples,
                 oracle=arguments.oracle,
                 types=types,
                 seed=seed,
             )
-            if report.found:
+            first = report.first
+            if first is not None:
                 found += 1
-                examples.append(report.examples)
-                assert report.seconds_to_first is not None
-                seconds.append(report.seconds_to_first)
+                examples.append(first.examples)
+                seconds.append(first.seconds_to_first)
         if examples:
             ex = f"{statistics.median(examples):>8.0f} ({min(examples)}-{max(examples)})"
             sec = f"{statistics.median(seconds):>8.2f} ({min(seconds):.2f}-{max(seconds):.2f})"
