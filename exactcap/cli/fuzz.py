@@ -73,12 +73,12 @@ def _kinds(text: str) -> list[str]:
 def run(arguments: argparse.Namespace) -> int:
     """Fuzz the user's function (or replay one counterexample); print the report."""
     try:
-        from hypothesis import settings
-
-        from exactcap.reports.formatting import dumps
         from exactcap.robustness.fuzz import FAMILIES, fuzz, load_function, replay
-    except ImportError as error:
+    except ImportError as error:  # hypothesis is not installed: the message says how
         raise InputError(str(error)) from None
+    from hypothesis import settings
+
+    from exactcap.reports.formatting import dumps
 
     if arguments.family not in FAMILIES:
         raise InputError(

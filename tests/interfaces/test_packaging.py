@@ -70,3 +70,20 @@ def test_plot_without_matplotlib_is_a_clear_error() -> None:
     assert "pip install 'exactcap[plot]'" in result.stderr
     assert "Traceback" not in result.stderr
     assert not (ROOT / "unused.png").exists()
+
+
+def test_fuzz_without_hypothesis_is_a_clear_error() -> None:
+    """With hypothesis missing (blocked here), ``fuzz`` says what to install, exit 2."""
+    script = (
+        "import sys; sys.modules['hypothesis'] = None\n"
+        "from exactcap.cli import main\n"
+        "sys.exit(main(['fuzz', 'json:dumps']))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", script], check=False, capture_output=True, text=True, cwd=ROOT
+    )
+    assert result.returncode == 2
+    assert (
+        result.stderr
+        == "exactcap: error: exactcap.fuzz needs hypothesis: pip install 'exactcap[fuzz]'\n"
+    )
