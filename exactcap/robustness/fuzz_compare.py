@@ -23,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import numbers
+import operator
 import time
 import traceback
 from collections.abc import Callable, Iterable, Sequence
@@ -93,9 +94,10 @@ class CompareOptions:
         """
         if oracle not in ("doubles", "exact-input"):
             raise ValueError(f"oracle must be 'doubles' or 'exact-input', not {oracle!r}")
-        if isinstance(types, int):
-            types = (types,)
-        wanted_types = frozenset(int(t) for t in types)
+        types = (types,) if isinstance(types, int) else tuple(types)
+        if any(isinstance(t, bool) or not hasattr(t, "__index__") for t in types):
+            raise TypeError(f"types must be integers 1..6, not {types!r}")
+        wanted_types = frozenset(operator.index(t) for t in types)
         if not wanted_types or not wanted_types <= {int(t) for t in GraspType}:
             raise ValueError(f"types must be among 1..6, got {sorted(wanted_types)}")
         if isinstance(kinds, str | GraspKind):
