@@ -40,11 +40,11 @@ from pathlib import Path
 from typing import Any
 
 from exactcap.errors import ExactcapError, InputError
+from exactcap.files import LineJournal, refuse_inputs
 from exactcap.grasps.analysis import analyse
 from exactcap.inputs.exact_json import JsonSyntaxError, parse_json
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 from exactcap.inputs.polygon_files import polygon_from_document
-from exactcap.reports.files import LineJournal, refuse_inputs
 from exactcap.reports.formatting import compact_dumps
 from exactcap.reports.grasps import compact_analysis
 

@@ -33,8 +33,8 @@ from typing import Any
 
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.errors import InputError, PolygonError
+from exactcap.files import write_atomically
 from exactcap.geometry.polygon import Polygon
-from exactcap.reports.files import write_atomically
 
 __all__ = [
     "GALLERY",
@@ -196,7 +196,7 @@ def glyph_polygon(character: str, font_path: Path | None = None) -> Polygon:
 
 def write_gallery(folder: str | Path, characters: Iterable[str] = GALLERY) -> list[Path]:
     """Write ``glyph-<char>.json`` polygon files (exact strings) for the characters, each
-    atomically (:func:`~exactcap.reports.files.write_atomically`)."""
+    atomically (:func:`~exactcap.files.write_atomically`)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []

@@ -25,6 +25,7 @@ PACKAGE = ROOT / "exactcap"
 LAYERS = {
     "errors": 0,
     "_version": 0,
+    "files": 1,
     "arithmetic": 1,
     "geometry": 2,
     "inputs": 3,

@@ -24,14 +24,16 @@ from tests.helpers import ROOT
 FACADES = {
     "exactcap.analysis": (["Analysis", "analyse", "iter_tables"], "exactcap.grasps.analysis"),
     "exactcap.fuzz": (
-        ["FAMILIES", "Disagreement", "FuzzReport", "exact_function", "fuzz", "load_function",
-         "twin_function"],
+        ["FAMILIES", "Comparison", "Disagreement", "Evidence", "Finding", "FuzzReport",
+         "MalformedOutputError", "assert_agrees", "compare", "exact_function", "fuzz",
+         "load_function", "replay", "twin_function"],
         "exactcap.robustness.fuzz",
     ),
     "exactcap.strategies": (
-        ["collinear_decimal_polygons", "cone_ray_polygons", "feet_at_edge_ends",
-         "kettner_polygons", "near_degenerate_polygons", "notched_rectangles",
-         "scaled_polygons", "simple_polygons", "staircase_polygons", "star_polygons"],
+        ["ORIENTATIONS", "Orientation", "collinear_decimal_polygons", "cone_ray_polygons",
+         "feet_at_edge_ends", "kettner_polygons", "near_degenerate_polygons",
+         "notched_rectangles", "scaled_polygons", "simple_polygons", "staircase_polygons",
+         "star_polygons"],
         "exactcap.robustness.strategies",
     ),
     "exactcap.verify": (["FORMAT", "VerificationError", "main", "verify"],

@@ -53,13 +53,15 @@ def sessions() -> list[tuple[str, str]]:
 
 
 def fold(text: str) -> str:
-    return " ".join(text.split())
+    """Spaces and line breaks folded, and times (``0.3 s``) written alike: they vary."""
+    return re.sub(r"\b\d+(\.\d+)? s\b", "T s", " ".join(text.split()))
 
 
 def test_every_session_runs_and_prints_what_is_shown(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     shutil.copytree(ROOT / "examples", tmp_path / "examples")
+    monkeypatch.syspath_prepend(str(tmp_path))  # the README's fuzz example imports from there
     (tmp_path / "bowtie.json").write_text('{"vertices": [[0, 0], [2, 2], [2, 0], [0, 2]]}')
     monkeypatch.chdir(tmp_path)
     ran = 0

@@ -12,8 +12,8 @@ from exactcap.cli.common import (
     limits_of,
 )
 from exactcap.errors import InputError
+from exactcap.files import check_writable_target, refuse_inputs, write_atomically
 from exactcap.inputs.polygon_files import decode_text, polygon_from_bytes, read_input
-from exactcap.reports.files import check_writable_target, refuse_inputs, write_atomically
 from exactcap.reports.formatting import dumps, printable
 
 __all__ = ["add_parser", "run"]

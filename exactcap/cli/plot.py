@@ -16,8 +16,8 @@ from exactcap.cli.common import (
     type_list,
 )
 from exactcap.errors import InputError
+from exactcap.files import check_writable_target, refuse_inputs, write_atomically
 from exactcap.inputs.polygon_files import load_polygon
-from exactcap.reports.files import check_writable_target, refuse_inputs, write_atomically
 from exactcap.reports.formatting import printable
 
 __all__ = ["add_parser", "run"]

@@ -209,3 +209,20 @@ def test_selection_options(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == 2 and "unranked" in err
     code, out, _ = run(capsys, "analyse", flanged, "--radius", "1/10", "--immobilizing", "--json")
     assert code == 0 and json.loads(out)["others"] == []
+
+
+def test_every_option_has_help() -> None:
+    """Every option and argument of every subcommand says what it is for in --help."""
+    import argparse
+
+    from exactcap.cli import _parser
+
+    parser = _parser()
+    missing = [
+        f"{name} {action.option_strings or action.dest}"
+        for group in parser._subparsers._group_actions  # type: ignore[union-attr]
+        for name, sub in group.choices.items()  # type: ignore[union-attr]
+        for action in sub._actions
+        if not isinstance(action, argparse._HelpAction) and not action.help
+    ]
+    assert missing == []

@@ -1,4 +1,6 @@
-"""How exactcap writes files: whole or not at all, with the user's permissions, never over an input.
+"""How exactcap writes files: whole or not at all, with the user's permissions, never over
+an input (low in the layers, beside :mod:`exactcap.arithmetic`, since every layer above may
+write a file).
 
 :func:`write_atomically` writes into a temporary file in the destination's own folder,
 flushes and ``fsync``\\ s it, gives it the permissions a plain ``open(path, "w")`` would
