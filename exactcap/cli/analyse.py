@@ -108,10 +108,10 @@ def run(arguments: argparse.Namespace) -> int:
         from exactcap.reports.grasps import write_analysis_jsonl
 
         searched = frozenset(range(1, 7)) if types is None else types
-        tables = iter_tables(polygon, include_stretching=stretching, types=searched)  # type: ignore[arg-type]
-        write_analysis_jsonl(polygon, tables, sys.stdout.write, stretching, searched)  # type: ignore[arg-type]
+        tables = iter_tables(polygon, include_stretching=stretching, types=searched)
+        write_analysis_jsonl(polygon, tables, sys.stdout.write, stretching, searched)
         return EXIT_OK
-    analysis = analyse(polygon, include_stretching=stretching, types=types)  # type: ignore[arg-type]
+    analysis = analyse(polygon, include_stretching=stretching, types=types)
     limit = arguments.top or None
     results = None
     if arguments.global_openings:

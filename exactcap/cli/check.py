@@ -9,9 +9,11 @@ from exactcap.cli.common import (
     Commands,
     add_polygon_options,
     add_radius_option,
+    add_selection_options,
     add_stretching_option,
     bounded_int,
     limits_of,
+    selection_of,
 )
 from exactcap.errors import InputError
 from exactcap.inputs.polygon_files import load_polygon
@@ -38,6 +40,13 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "--eps", type=float, default=0.0, help="the twin's tolerance for strict tests (default 0)"
     )
     add_stretching_option(check_parser)
+    add_selection_options(check_parser)
+    check_parser.add_argument(
+        "--all",
+        action="store_true",
+        dest="list_all",
+        help="list every grasp with its decisions (default: a summary and what is not certified)",
+    )
     check_parser.add_argument(
         "--max-listed",
         type=bounded_int(0, 1_000_000),
@@ -67,20 +76,25 @@ def run(arguments: argparse.Namespace) -> int:
 
         if arguments.eps:
             raise InputError("--eps applies to point fingers only: the disc twin has no tolerance")
+        if arguments.types or arguments.immobilizing or arguments.top or arguments.list_all:
+            raise InputError("--types, --immobilizing, --top and --all apply to point fingers only")
         disc_report = check_disc(polygon, radius, include_stretching=arguments.stretching != "none")
         if arguments.json:
             sys.stdout.write(dumps(disc_check_document(disc_report)))
         else:
             sys.stdout.write(render_disc_check(disc_report, arguments.max_listed))
         return disc_report.exit_code
+    types, stretching = selection_of(arguments)
     report = check(
         polygon,
         eps=arguments.eps,
-        include_stretching=arguments.stretching,
+        include_stretching=stretching,
         max_listed=arguments.max_listed,
+        types=types,
+        top=arguments.top,
     )
     if arguments.json:
-        sys.stdout.write(dumps(check_document(report)))
+        sys.stdout.write(dumps(check_document(report, arguments.list_all)))
     else:
-        sys.stdout.write(render_check(report))
+        sys.stdout.write(render_check(report, arguments.list_all))
     return report.exit_code

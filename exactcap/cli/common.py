@@ -11,12 +11,15 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 from fractions import Fraction
-from typing import NoReturn, TypeAlias
+from typing import TYPE_CHECKING, NoReturn, TypeAlias
 
 from exactcap.arithmetic.rationals import parse_rational_text
 from exactcap.errors import InputError
 from exactcap.inputs.limits import DEFAULT_LIMITS, Limits
 from exactcap.reports.formatting import printable
+
+if TYPE_CHECKING:
+    from exactcap.grasps.model import StretchingChoice
 
 __all__ = [
     "EXIT_BAD_INPUT",
@@ -144,10 +147,12 @@ def add_selection_options(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def selection_of(arguments: argparse.Namespace) -> tuple[frozenset[int] | None, str]:
+def selection_of(
+    arguments: argparse.Namespace,
+) -> tuple[frozenset[int] | None, StretchingChoice]:
     """The types to search (None: all) and the stretching choice the options select."""
     types = None if arguments.types is None else frozenset(type_list(arguments.types))
-    stretching = arguments.stretching
+    stretching: StretchingChoice = arguments.stretching
     if arguments.immobilizing:
         types = frozenset({1, 2}) if types is None else types & {1, 2}
         if not types:

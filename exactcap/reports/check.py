@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from decimal import Decimal
 from typing import Any
 
@@ -57,8 +58,34 @@ def _input_note(report: CheckReport) -> str:
     )
 
 
-def render_check(report: CheckReport) -> str:
-    """The text report of ``exactcap check``."""
+def _listed(report: CheckReport, everything: bool) -> Iterator[GraspCheck]:
+    """The grasps a report lists: every one, or those not certified (report order)."""
+    grasps = report.grasps
+    positions = range(len(grasps)) if everything else grasps.not_certified().tolist()
+    return (grasps[p] for p in positions)
+
+
+def _worst_interval_errors(report: CheckReport) -> tuple[float, float, float] | None:
+    """The largest absolute error of either end, the largest relative of lo and of hi."""
+    errors = report.grasps.errors
+    if not len(errors):
+        return None
+    worst_abs = max(float(errors.lo_absolute.max()), float(errors.hi_absolute.max()))
+    return worst_abs, float(errors.lo_relative.max()), float(errors.hi_relative.max())
+
+
+def _selection_note(report: CheckReport) -> str | None:
+    parts = []
+    if report.types is not None:
+        parts.append("types " + ", ".join(str(t) for t in sorted(report.types)))
+    if report.top:
+        parts.append(f"the first {report.top} grasps of either side's order")
+    return f"Checked: {'; '.join(parts)}." if parts else None
+
+
+def render_check(report: CheckReport, everything: bool = False) -> str:
+    """The text report of ``exactcap check``: the summary, then the grasps not certified
+    with their uncertain decisions (``everything``: every grasp)."""
     polygon = report.polygon
     lines = [
         f"{printable(polygon.name or 'polygon')}: {len(polygon)} vertices",
@@ -66,33 +93,31 @@ def render_check(report: CheckReport) -> str:
     ]
     if report.eps:
         lines.append(f"The twin ran with eps = {report.eps!r}.")
-    both = [g for g in report.grasps if g.found_by == "both"]
-    exact_only = [g for g in report.grasps if g.found_by == "exact only"]
-    float_only = [g for g in report.grasps if g.found_by == "float only"]
-    mismatched = [g for g in both if g.exact_type != g.float_type]
+    selection = _selection_note(report)
+    if selection:
+        lines.append(selection)
+    grasps = report.grasps
+    both, exact_only, float_only = grasps.found_by_counts()
     lines += [
         "",
-        f"Grasps: {len(both)} found by both, {len(exact_only)} only exact, "
-        f"{len(float_only)} only float, {len(mismatched)} type mismatches.",
+        f"Grasps: {both} found by both, {exact_only} only exact, "
+        f"{float_only} only float, {grasps.mismatched} type mismatches.",
     ]
-    verdicts = {
-        v: sum(1 for g in report.grasps if g.verdict == v)
-        for v in ("certified", "fragile", "wrong")
-    }
+    verdicts = grasps.verdict_counts()
     lines.append(
         f"Verdicts: {verdicts['certified']} certified, {verdicts['fragile']} fragile, "
         f"{verdicts['wrong']} wrong."
     )
-    for grasp in report.grasps:
+    for grasp in _listed(report, everything):
         lines.append(_grasp_line(grasp))
         for record in grasp.decisions:
             if record.status != "certified":
                 lines.append(f"      {record.status}: {_describe(record)}")
-    intervals = [g.interval for g in report.grasps if g.interval is not None]
-    if intervals:
-        worst_lo = max(i.lo_relative for i in intervals)
-        worst_hi = max(i.hi_relative for i in intervals)
-        worst_abs = max(max(i.lo_absolute, i.hi_absolute) for i in intervals)
+    if verdicts["certified"] and not everything:
+        lines.append(f"  ({verdicts['certified']} certified grasps not listed; --all lists them.)")
+    worst = _worst_interval_errors(report)
+    if worst is not None:
+        worst_abs, worst_lo, worst_hi = worst
         lines.append(
             f"Interval ends: largest absolute error {worst_abs:.3g}, largest relative error "
             f"{max(worst_lo, worst_hi):.3g} (lo {worst_lo:.3g}, hi {worst_hi:.3g})."
@@ -128,6 +153,26 @@ def render_check(report: CheckReport) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _summary(report: CheckReport) -> dict[str, Any]:
+    grasps = report.grasps
+    both, exact_only, float_only = grasps.found_by_counts()
+    worst = _worst_interval_errors(report)
+    return {
+        "found_by_both": both,
+        "exact_only": exact_only,
+        "float_only": float_only,
+        "type_mismatches": grasps.mismatched,
+        "verdicts": grasps.verdict_counts(),
+        "interval_ends": None
+        if worst is None
+        else {
+            "largest_absolute_error": worst[0],
+            "largest_relative_error_lo": worst[1],
+            "largest_relative_error_hi": worst[2],
+        },
+    }
+
+
 def _grasp_line(grasp: GraspCheck) -> str:
     types = (
         f"type {int(grasp.exact_type)}"
@@ -139,10 +184,11 @@ def _grasp_line(grasp: GraspCheck) -> str:
     return f"  {grasp.verdict:9} {grasp.kind.value} {types} {where} ({grasp.found_by})"
 
 
-def check_document(report: CheckReport) -> dict[str, Any]:
-    """The report as a JSON-ready dict."""
+def check_document(report: CheckReport, everything: bool = False) -> dict[str, Any]:
+    """The report as a JSON-ready dict: the summary, and the grasps not certified
+    (``everything``: every grasp) with all their decisions."""
     grasps = []
-    for grasp in report.grasps:
+    for grasp in _listed(report, everything):
         entry: dict[str, Any] = {
             "kind": grasp.kind.value,
             "features": _feature_list(grasp.features),
@@ -173,6 +219,12 @@ def check_document(report: CheckReport) -> dict[str, Any]:
         },
         "eps": report.eps,
         "certified": report.ok,
+        "selection": {
+            "types": None if report.types is None else sorted(report.types),
+            "top": report.top,
+        },
+        "summary": _summary(report),
+        "listed": "all" if everything else "not certified",
         "grasps": grasps,
         "ranking": {
             "inversions": [

@@ -21,12 +21,15 @@ arithmetics), :mod:`~exactcap.robustness.decision_records` (one decision judged)
 :mod:`~exactcap.robustness.verdicts` (grasps), :mod:`~exactcap.robustness.census` (every
 candidate) and :mod:`~exactcap.robustness.inversions` (the ranking).
 
-Cost: the twin plus one vectorised pass over all O(n**2) candidates for the bounds, and
-exact arithmetic only for the decisions that are not certified and for the grasps.
+Cost: the twin plus vectorised passes over all O(n**2) candidates (the census) and over
+the grasps found (verdicts, interval errors, ranking), with exact arithmetic only for the
+decisions within their bounds, the interval errors (O(1) integer work a grasp) and the
+records listed. At n = 600 (a random star, 78,000 grasps) about 5x the exact analysis.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -39,13 +42,14 @@ from exactcap.robustness.decision_records import DecisionRecord, is_exactly
 from exactcap.robustness.float_twin import FloatAnalysis, float_analyse
 from exactcap.robustness.inversions import RankingInversion, ranking_inversions
 from exactcap.robustness.twin_ring import TwinRing
-from exactcap.robustness.verdicts import GraspCheck, IntervalError, grasp_checks
+from exactcap.robustness.verdicts import GraspCheck, GraspChecks, IntervalError, grasp_checks
 
 __all__ = [
     "CandidateCensus",
     "CheckReport",
     "DecisionRecord",
     "GraspCheck",
+    "GraspChecks",
     "IntervalError",
     "RankingInversion",
     "check",
@@ -59,19 +63,21 @@ class CheckReport:
     polygon: Polygon
     eps: float
     inexact_coordinates: tuple[tuple[int, str, Fraction, float], ...]
-    grasps: tuple[GraspCheck, ...]
+    grasps: GraspChecks
     census: CandidateCensus
     ring_decisions: tuple[DecisionRecord, ...]
     inversions: tuple[RankingInversion, ...]
     uncertified_comparisons: int
     exact: Analysis
     twin: FloatAnalysis
+    types: frozenset[int] | None = None
+    top: int = 0
 
     @property
     def ok(self) -> bool:
         """True when every float decision is certified and nothing disagrees."""
         return (
-            all(g.verdict == "certified" for g in self.grasps)
+            not len(self.grasps.not_certified())
             and not self.census.fragile
             and self.census.certified == self.census.total
             and all(d.status == "certified" for d in self.ring_decisions)
@@ -90,9 +96,18 @@ def check(
     eps: float = 0.0,
     include_stretching: StretchingChoice = "immobilizing",
     max_listed: int = 20,
+    types: Iterable[int] | None = None,
+    top: int = 0,
 ) -> CheckReport:
-    """Compare the float twin with the exact core on ``polygon`` (see the module docstring)."""
-    exact = analyse(polygon, include_stretching=include_stretching)
+    """Compare the float twin with the exact core on ``polygon`` (see the module docstring).
+
+    ``types`` restricts both searches, and the census, to some grasp types (default all);
+    ``top > 0`` judges only the grasps among the first ``top`` of either side's output
+    order (the census still covers every candidate). ``max_listed`` bounds the
+    uncertified candidates and the ranking inversions listed.
+    """
+    chosen = None if types is None else frozenset(int(t) for t in types)
+    exact = analyse(polygon, include_stretching=include_stretching, types=chosen)
     kept = sorted(polygon.ring.user_vertex)
     exact_points = [polygon.vertices[i] for i in kept]
     doubles = [(nearest_float(x), nearest_float(y)) for x, y in exact_points]
@@ -102,11 +117,11 @@ def check(
         for axis, exact_value, double in zip("xy", point, pair, strict=True)
         if not is_exactly(double, exact_value)
     )
-    twin = float_analyse(doubles, eps=eps, include_stretching=include_stretching)
+    twin = float_analyse(doubles, eps=eps, include_stretching=include_stretching, types=chosen)
     ring = TwinRing(polygon, twin.ring, exact_points, kept, eps)
-    grasps = grasp_checks(ring, exact, twin)
-    candidates = census(ring, max_listed)
-    inversions, uncertified = ranking_inversions(ring, exact, twin, max_listed)
+    grasps = grasp_checks(ring, exact, twin, top)
+    candidates = census(ring, max_listed, chosen)
+    inversions, uncertified = ranking_inversions(ring, exact, twin, grasps, max_listed)
     return CheckReport(
         polygon,
         eps,
@@ -118,4 +133,6 @@ def check(
         uncertified,
         exact,
         twin,
+        chosen,
+        top,
     )

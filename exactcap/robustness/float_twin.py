@@ -34,6 +34,7 @@ __all__ = [
     "FloatAnalysis",
     "FloatGrasp",
     "FloatInterval",
+    "FloatRows",
     "float_analyse",
     "float_ring",
     "iter_float_rows",
@@ -102,8 +103,10 @@ class FloatGrasp:
 
 
 @dataclass
-class _Rows:
-    """The twin's accepted pairs as columns, in output order."""
+class FloatRows:
+    """The twin's accepted pairs as columns: ``shape`` names, twin-ring indices ``first``
+    and ``second`` (as :class:`~exactcap.grasps.table.GraspTable` has them), ``kind`` and
+    ``type`` codes, the witness index and the squared ends (NaN without an interval)."""
 
     shape: list[str]
     first: np.ndarray
@@ -121,12 +124,26 @@ class FloatAnalysis:
     The grasps are kept as columns and become :class:`FloatGrasp` objects on first access.
     """
 
-    def __init__(self, ring: RingView, rows: _Rows, include_stretching: StretchingChoice) -> None:
+    def __init__(
+        self, ring: RingView, rows: FloatRows, include_stretching: StretchingChoice
+    ) -> None:
         self.ring, self._rows, self.include_stretching = ring, rows, include_stretching
         self._grasps: tuple[FloatGrasp, ...] | None = None
 
     def __len__(self) -> int:
         return len(self._rows.shape)
+
+    @property
+    def rows(self) -> FloatRows:
+        """The grasps as columns, in output order (no objects built)."""
+        return self._rows
+
+    def grasp(self, index: int) -> FloatGrasp:
+        """Grasp ``index`` of the output order, built on its own."""
+        if self._grasps is not None:
+            return self._grasps[index]
+        with np.errstate(all="ignore"):
+            return _materialise(self.ring, self._rows, index)
 
     @property
     def grasps(self) -> tuple[FloatGrasp, ...]:
@@ -149,7 +166,7 @@ def iter_float_rows(
     include_stretching: StretchingChoice = "immobilizing",
     types: Iterable[int] | None = None,
     chunk_rows: int = 64,
-) -> Iterator[_Rows]:
+) -> Iterator[FloatRows]:
     """Stream the twin's accepted pairs in blocks of ``chunk_rows`` ring rows (unordered).
 
     ``types`` restricts the search as in :func:`exactcap.grasps.analysis.iter_tables`.
@@ -162,7 +179,7 @@ def _rows_of(
     include_stretching: StretchingChoice,
     types: Iterable[int] | None,
     chunk_rows: int,
-) -> Iterator[_Rows]:
+) -> Iterator[FloatRows]:
     allowed = frozenset(int(t) for t in GraspType) if types is None else frozenset(types)
     shapes, concave_only = plan_for_types(allowed)
     policy = FloatPolicy(ring.eps)
@@ -188,16 +205,16 @@ def float_analyse(
     parts = list(_rows_of(ring, include_stretching, types, 64))
     if not parts:
         empty = np.zeros(0, dtype=np.int64)
-        parts = [_Rows([], empty, empty, empty, empty, empty, np.zeros(0), np.zeros(0))]
-    rows = _Rows(
+        parts = [FloatRows([], empty, empty, empty, empty, empty, np.zeros(0), np.zeros(0))]
+    rows = FloatRows(
         [s for part in parts for s in part.shape],
         *(np.concatenate([getattr(part, name) for part in parts]) for name in _COLUMNS),
     )
     return FloatAnalysis(ring, _ordered(ring, rows), include_stretching)
 
 
-def _take(rows: _Rows, order: np.ndarray) -> _Rows:
-    return _Rows(
+def _take(rows: FloatRows, order: np.ndarray) -> FloatRows:
+    return FloatRows(
         [rows.shape[i] for i in order],
         *(getattr(rows, name)[order] for name in _COLUMNS),
     )
@@ -206,7 +223,7 @@ def _take(rows: _Rows, order: np.ndarray) -> _Rows:
 _COLUMNS = ("first", "second", "kind", "type", "witness", "lo2", "hi2")
 
 
-def _block_rows(policy: FloatPolicy, block: PairBlock, include_stretching: str) -> _Rows:
+def _block_rows(policy: FloatPolicy, block: PairBlock, include_stretching: str) -> FloatRows:
     ring = policy.ring
     types = grasp_types(ring, block)
     keep = np.ones(len(types), dtype=bool)
@@ -241,7 +258,7 @@ def _block_rows(policy: FloatPolicy, block: PairBlock, include_stretching: str) 
         witness[with_interval] = intervals.witness
         lo2[with_interval] = intervals.lo2[:, 0]
         hi2[with_interval] = intervals.hi2[:, 0]
-    return _Rows([block.shape] * count, first, second, kinds, types, witness, lo2, hi2)
+    return FloatRows([block.shape] * count, first, second, kinds, types, witness, lo2, hi2)
 
 
 def _user_edge(ring: RingView, k: int) -> int:
@@ -251,7 +268,7 @@ def _user_edge(ring: RingView, k: int) -> int:
     return start if (start + 1) % size == end else end
 
 
-def _ordered(ring: RingView, rows: _Rows) -> _Rows:
+def _ordered(ring: RingView, rows: FloatRows) -> FloatRows:
     """Ranked rows by float width (widest first), then the rest; ties by features."""
     size = len(ring.xs)
     user = np.asarray(ring.user_vertex)
@@ -274,7 +291,7 @@ def _ordered(ring: RingView, rows: _Rows) -> _Rows:
     ranked = ranked[np.lexsort((*keys[ranked].T[::-1], -width[ranked]))]
     rest = rest[np.lexsort(keys[rest].T[::-1])]
     order = np.concatenate([ranked, rest]).astype(np.int64)
-    return _Rows(
+    return FloatRows(
         [rows.shape[i] for i in order],
         *(
             getattr(rows, name)[order]
@@ -287,7 +304,7 @@ def _point(ring: RingView, k: int) -> FloatPoint:
     return (float(ring.xs[k]), float(ring.ys[k]))
 
 
-def _materialise(ring: RingView, rows: _Rows, i: int) -> FloatGrasp:
+def _materialise(ring: RingView, rows: FloatRows, i: int) -> FloatGrasp:
     shape = rows.shape[i]
     first, second = int(rows.first[i]), int(rows.second[i])
     kind = _KINDS[int(rows.kind[i])]

@@ -85,6 +85,18 @@ class TwinRing:
         ]
         self.ring_edge_of_chain = {chain: k for k, chain in enumerate(self.chains)}
         self.ring_edge_of_twin_edge = {ring.user_edge(k): k for k in range(size)}
+        #: Ring positions by user vertex, ring edges by the first user edge of their chain
+        #: (-1 elsewhere), for matching grasps a column at a time.
+        self.position_of_user = np.full(n, -1, dtype=np.int64)
+        self.position_of_user[self.user_vertices] = np.arange(size)
+        self.edge_of_chain_start = np.full(n, -1, dtype=np.int64)
+        self.edge_of_chain_start[[chain[0] for chain in self.chains]] = np.arange(size)
+        #: The exact ring in the polygon's integer frame (Python ints): every decision form is
+        #: homogeneous of degree 2, so its exact value is its frame value over ``scale2``.
+        frame_ring = polygon.ring
+        self.frame_x = np.array([frame_ring.user_xs[u] for u in self.user_vertices], dtype=object)
+        self.frame_y = np.array([frame_ring.user_ys[u] for u in self.user_vertices], dtype=object)
+        self.scale2 = frame_ring.frame.scale**2
         #: The orientation decision, then the turn decision of every ring vertex.
         self.ring_records = _ring_decisions(self)
         self.turn_record = {k: self.ring_records[k + 1] for k in range(size)}

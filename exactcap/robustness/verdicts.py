@@ -1,23 +1,24 @@
 """The verdict on every grasp either side found: certified, fragile or wrong.
 
-Grasps of the exact analysis and of the twin are matched by kind and features
-(:func:`~exactcap.robustness.twin_ring.feature_identity`); each match, or grasp found by one
-side only, is judged on the decisions that make its features a grasp of its kind on the
-twin's ring (the candidate's own, the orientation, the turns at its vertices): ``wrong`` if
-the types differ or a decision flipped, ``fragile`` if one is within its bound, else
-``certified``. Grasps found by both also get the errors of the twin's interval ends against
-the exact ``sqrt(lo^2)`` and ``sqrt(hi^2)``. O(1) per grasp.
+Grasps of the exact analysis and of the twin are matched by kind and features; each
+match, or grasp found by one side only, is judged on the decisions that make its features
+a grasp of its kind on the twin's ring (the candidate's own, the orientation, the turns
+at its vertices): ``wrong`` if the types differ or a decision flipped, ``fragile`` if one
+is within its bound, else ``certified``. Grasps found by both also get the errors of the
+twin's interval ends against the exact ``sqrt(lo^2)`` and ``sqrt(hi^2)``.
+:class:`GraspChecks` does this for all grasps a column at a time (O(g log g) vectorised,
+exact work only for decisions within their bounds); :func:`deciding_records` for one
+grasp, O(1) (the fuzzer's judge, and the reference the tests hold the columns to).
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Iterable
+from collections.abc import Sequence
 from dataclasses import dataclass
-from fractions import Fraction
-from typing import Any, Literal
+from typing import Literal, overload
 
-from exactcap.arithmetic.radicals import nearest_float
+import numpy as np
+
 from exactcap.grasps.analysis import Analysis
 from exactcap.grasps.decisions import (
     EDGE_EDGE_REQUIREMENTS,
@@ -28,14 +29,28 @@ from exactcap.grasps.decisions import (
     vertex_vertex_decisions,
 )
 from exactcap.grasps.equilibrium import GraspKind
-from exactcap.grasps.model import EdgeFeature, Feature, Grasp, GraspType, VertexFeature
+from exactcap.grasps.model import EdgeFeature, Feature, GraspType, VertexFeature
+from exactcap.robustness.check_pairs import BOTH, EXACT_ONLY, FLOAT_ONLY, match_pairs
 from exactcap.robustness.decision_records import DecisionRecord
-from exactcap.robustness.float_twin import FloatAnalysis, FloatGrasp
-from exactcap.robustness.twin_ring import FeatureIdentity, TwinRing, feature_identity
+from exactcap.robustness.float_twin import FloatAnalysis
+from exactcap.robustness.interval_errors import interval_errors
+from exactcap.robustness.twin_ring import TwinRing
+from exactcap.robustness.verdict_table import FLIPPED, FRAGILE, VerdictTable
 
-__all__ = ["GraspCheck", "IntervalError", "Verdict", "deciding_records", "grasp_checks"]
+__all__ = [
+    "VERDICTS",
+    "GraspCheck",
+    "GraspChecks",
+    "IntervalError",
+    "Verdict",
+    "deciding_records",
+    "grasp_checks",
+]
 
 Verdict = Literal["certified", "fragile", "wrong"]
+#: Verdicts by code, best first.
+VERDICTS: tuple[Verdict, Verdict, Verdict] = ("certified", "fragile", "wrong")
+_KINDS = (GraspKind.SQUEEZING, GraspKind.STRETCHING)
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,41 +87,89 @@ class GraspCheck:
         return tuple(d for d in self.decisions if d.status == "flipped")
 
 
-def grasp_checks(ring: TwinRing, exact: Analysis, twin: FloatAnalysis) -> tuple[GraspCheck, ...]:
-    """Every grasp of either side with its verdict: found by both first, then by one side."""
-    pairs: dict[tuple[GraspKind, FeatureIdentity], list[Any]] = {}
-    for grasp in exact.grasps:
-        pairs.setdefault((grasp.kind, feature_identity(grasp.features)), [None, None])[0] = grasp
-    for float_grasp in twin.grasps:
-        key = (float_grasp.kind, feature_identity(ring.float_features(float_grasp)))
-        pairs.setdefault(key, [None, None])[1] = float_grasp
-    checks = [_grasp_check(ring, kind, e, f) for (kind, _), (e, f) in pairs.items()]
-    order = {"both": 0, "exact only": 1, "float only": 2}
-    checks.sort(key=lambda c: (order[c.found_by], _feature_sort_key(c.features)))
-    return tuple(checks)
+class GraspChecks(Sequence[GraspCheck]):
+    """Every grasp of either side with its verdict, in report order: found by both first,
+    then by the exact core only, then by the twin only, each by features.
+
+    Computed a column at a time (:mod:`~exactcap.robustness.check_pairs`,
+    :mod:`~exactcap.robustness.verdict_table`, :mod:`~exactcap.robustness.interval_errors`);
+    a :class:`GraspCheck` is built when it is looked at. ``verdict_codes`` index
+    :data:`VERDICTS`; ``found_by`` holds the :mod:`~exactcap.robustness.check_pairs` codes.
+    """
+
+    def __init__(self, ring: TwinRing, exact: Analysis, twin: FloatAnalysis, top: int = 0) -> None:
+        self.pairs = pairs = match_pairs(ring, exact, twin, top)
+        self.decisions = VerdictTable(ring, pairs)
+        self.errors = interval_errors(
+            ring, exact.table, exact.polygon.ring, twin.rows, pairs.exact_row, pairs.twin_row
+        )
+        self._error_index = np.full(len(pairs), -1, dtype=np.int64)
+        self._error_index[self.errors.positions] = np.arange(len(self.errors))
+        mismatch = pairs.exact_type != pairs.float_type
+        worst = self.decisions.worst
+        self.verdict_codes = np.where(
+            mismatch | (worst == FLIPPED), 2, np.where(worst == FRAGILE, 1, 0)
+        ).astype(np.int8)
+        self.found_by = pairs.found_by
+        self.mismatched = int(np.count_nonzero(mismatch & (pairs.found_by == BOTH)))
+
+    def __len__(self) -> int:
+        return len(self.pairs)
+
+    @overload
+    def __getitem__(self, index: int) -> GraspCheck: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[GraspCheck, ...]: ...
+    def __getitem__(self, index: int | slice) -> GraspCheck | tuple[GraspCheck, ...]:
+        if isinstance(index, slice):
+            return tuple(self[i] for i in range(*index.indices(len(self))))
+        position = range(len(self))[index]
+        return self._check(position)
+
+    def verdict_counts(self) -> dict[Verdict, int]:
+        """How many grasps have each verdict."""
+        counts = np.bincount(self.verdict_codes, minlength=3)
+        return {verdict: int(counts[k]) for k, verdict in enumerate(VERDICTS)}
+
+    def found_by_counts(self) -> tuple[int, int, int]:
+        """How many grasps were found by both, by the exact core only, by the twin only."""
+        counts = np.bincount(self.found_by, minlength=3)
+        return int(counts[BOTH]), int(counts[EXACT_ONLY]), int(counts[FLOAT_ONLY])
+
+    def not_certified(self) -> np.ndarray:
+        """Positions of the grasps whose verdict is not ``certified``, in report order."""
+        return np.flatnonzero(self.verdict_codes != 0)
+
+    def _check(self, position: int) -> GraspCheck:
+        pairs = self.pairs
+        features = pairs.features_at(position)
+        exact_type, float_type = int(pairs.exact_type[position]), int(pairs.float_type[position])
+        interval = None
+        k = int(self._error_index[position])
+        if k >= 0:
+            errors = self.errors
+            interval = IntervalError(
+                float(errors.lo_absolute[k]),
+                float(errors.lo_relative[k]),
+                float(errors.hi_absolute[k]),
+                float(errors.hi_relative[k]),
+                bool(errors.same_witness[k]),
+            )
+        return GraspCheck(
+            _KINDS[int(pairs.kind[position])],
+            features,
+            GraspType(exact_type) if exact_type else None,
+            GraspType(float_type) if float_type else None,
+            VERDICTS[int(self.verdict_codes[position])],
+            tuple(self.decisions.records(position, features)),
+            interval,
+        )
 
 
-def _grasp_check(
-    ring: TwinRing, kind: GraspKind, exact_grasp: Grasp | None, float_grasp: FloatGrasp | None
-) -> GraspCheck:
-    if exact_grasp is not None:
-        features = exact_grasp.features
-    else:
-        assert float_grasp is not None
-        features = ring.float_features(float_grasp)
-    decisions = deciding_records(ring, features, kind)
-    exact_type = exact_grasp.type if exact_grasp is not None else None
-    float_type = float_grasp.type if float_grasp is not None else None
-    interval = None
-    if exact_grasp is not None and float_grasp is not None:
-        interval = _interval_error(exact_grasp, float_grasp, ring.kept)
-    if exact_type != float_type or any(d.status == "flipped" for d in decisions):
-        verdict: Verdict = "wrong"
-    elif any(d.status == "fragile" for d in decisions):
-        verdict = "fragile"
-    else:
-        verdict = "certified"
-    return GraspCheck(kind, features, exact_type, float_type, verdict, tuple(decisions), interval)
+def grasp_checks(ring: TwinRing, exact: Analysis, twin: FloatAnalysis, top: int = 0) -> GraspChecks:
+    """Every grasp of either side with its verdict (see :class:`GraspChecks`); ``top > 0``
+    keeps those among the first ``top`` of either side's output order."""
+    return GraspChecks(ring, exact, twin, top)
 
 
 def deciding_records(
@@ -134,36 +197,3 @@ def deciding_records(
         subject = f"edges {first.index} and {second.index}"
         found = ring.records(edge_edge_decisions, a, b, EDGE_EDGE_REQUIREMENTS, kind, subject)
     return found + ring_decisions
-
-
-def _sqrt_error(approximation: float, square: Fraction) -> tuple[float, float]:
-    """Absolute and relative error of a float against ``sqrt(square)`` (as floats)."""
-    if not math.isfinite(approximation):
-        return math.inf, math.inf
-    if square == 0:
-        return abs(approximation), (math.inf if approximation else 0.0)
-    # Enough fractional bits for the root to carry about 120 significant bits.
-    magnitude = square.numerator.bit_length() - square.denominator.bit_length()
-    bits = max(0, 120 - magnitude // 2)
-    scaled = (square.numerator << (2 * bits)) // square.denominator
-    root = Fraction(math.isqrt(scaled), 1 << bits)
-    absolute = abs(Fraction(approximation) - root)
-    return nearest_float(absolute), nearest_float(absolute / root)
-
-
-def _interval_error(exact: Grasp, twin: FloatGrasp, kept: list[int]) -> IntervalError | None:
-    if exact.interval is None or twin.interval is None:
-        return None
-    lo_abs, lo_rel = _sqrt_error(twin.interval.lo, exact.interval.lo_squared)
-    hi_abs, hi_rel = _sqrt_error(twin.interval.hi, exact.interval.hi_squared)
-    exact_witness = exact.interval.witness
-    float_witness = twin.interval.witness
-    mapped_endpoint = kept[float_witness.endpoint]
-    same = (
-        mapped_endpoint == exact_witness.endpoint and float_witness.nearest == exact_witness.nearest
-    )
-    return IntervalError(lo_abs, lo_rel, hi_abs, hi_rel, same)
-
-
-def _feature_sort_key(features: Iterable[Feature]) -> tuple[tuple[int, int], ...]:
-    return tuple((1 if isinstance(f, EdgeFeature) else 0, f.index) for f in features)
