@@ -24,7 +24,8 @@ The package is layered; every import points down (a test reads them all)::
                       checkers, fuzzing)   certificates/ (certify; verify is stdlib-only)
     3  subjects       grasps/ (point fingers)   discs/ (disc fingers)   inputs/ (files)
     2  geometry/      polygon model, predicates, constructions, float kernel
-    1  arithmetic/    rationals, integer frame, radicals, surds, bounded floats;   files
+    1  arithmetic/    rationals, integer frame, radicals, surds, bounded floats;   files,
+                      progress
     0  errors, _version
 
 Packages on one level do not import each other. This module, and the public paths

@@ -26,6 +26,7 @@ LAYERS = {
     "errors": 0,
     "_version": 0,
     "files": 1,
+    "progress": 1,
     "arithmetic": 1,
     "geometry": 2,
     "inputs": 3,

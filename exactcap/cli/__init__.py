@@ -21,6 +21,7 @@ from exactcap._version import __version__
 from exactcap.cli import analyse, batch, certify, check, fuzz, plot, verify
 from exactcap.cli.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, Parser
 from exactcap.errors import InputError
+from exactcap.progress import TerminalBar, showing
 from exactcap.reports.formatting import printable
 
 __all__ = ["main"]
@@ -54,7 +55,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as stop:  # --help, --version, or a usage error already printed
         return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
-        status: int = arguments.run(arguments)
+        with showing(_progress_display(arguments)):
+            status: int = arguments.run(arguments)
         return status
     except InputError as error:
         return _fail(EXIT_BAD_INPUT, f"exactcap: error: {error}")
@@ -75,6 +77,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"exactcap: internal error: {type(error).__name__}: {error} "
             "(a bug; rerun with EXACTCAP_DEBUG=1 for details)",
         )
+
+
+def _progress_display(arguments: object) -> TerminalBar | None:
+    """Progress bars on stderr when it is a terminal, unless ``--quiet`` (``batch`` shows
+    its own bar of polygons)."""
+    if getattr(arguments, "quiet", False) or getattr(arguments, "command", None) == "batch":
+        return None
+    return TerminalBar(sys.stderr) if sys.stderr.isatty() else None
 
 
 def _fail(status: int, message: str) -> int:

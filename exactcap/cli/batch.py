@@ -9,6 +9,7 @@ from exactcap.cli.common import (
     EXIT_OK,
     Commands,
     add_max_vertices_option,
+    add_quiet_option,
     add_radius_option,
     add_selection_options,
     add_stretching_option,
@@ -82,6 +83,7 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         default=None,
         help="show a progress bar (default: when stderr is a terminal)",
     )
+    add_quiet_option(batch_parser)
     return batch_parser
 
 
@@ -111,7 +113,7 @@ def run(arguments: argparse.Namespace) -> int:
         workers=arguments.workers,
         scheduler=arguments.scheduler,
         scheduler_timeout=arguments.scheduler_timeout,
-        progress=arguments.progress,
+        progress=False if arguments.quiet else arguments.progress,
     )
     print(f"exactcap batch: {summary}", file=sys.stderr)
     return EXIT_OK if summary.errors == 0 else 1

@@ -117,6 +117,15 @@ def add_polygon_options(parser: argparse.ArgumentParser, help: str = "polygon fi
         help="merge straight (collinear) vertices instead of refusing them",
     )
     add_max_vertices_option(parser)
+    add_quiet_option(parser)
+
+
+def add_quiet_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--quiet",
+        action="store_true",
+        help="no progress on stderr (shown on a terminal for work longer than a second)",
+    )
 
 
 def add_max_vertices_option(parser: argparse.ArgumentParser) -> None:

@@ -31,12 +31,14 @@ from exactcap.grasps.enumeration import (
     enumerate_pairs,
     grasp_types,
     plan_for_types,
+    rows_to_visit,
 )
 from exactcap.grasps.equilibrium import GraspKind
 from exactcap.grasps.model import GraspType, StretchingChoice
 from exactcap.grasps.policies import ExactPolicy, FilterStats
 from exactcap.grasps.ranking import order_table
 from exactcap.grasps.table import SHAPES, GraspList, GraspTable
+from exactcap.progress import task
 
 __all__ = ["Analysis", "analyse", "count_grasps", "iter_tables"]
 
@@ -182,18 +184,20 @@ def iter_tables(
     shapes, concave_only = plan_for_types(allowed)
     classes = antiparallel_classes(ring) if "edge-edge" in shapes else None
     directions = EdgeDirections(ring) if "vertex-edge" in shapes else None
-    for block in enumerate_pairs(
-        policy,
-        shapes=shapes,
-        concave_only=concave_only,
-        parallel_classes=classes,
-        edge_directions=directions,
-        chunk_rows=chunk_rows,
-        max_pairs=max_rows,
-    ):
-        table = _block_table(policy, block, include_stretching, allowed)
-        if len(table):
-            yield table
+    with task("exact search (rows)", rows_to_visit(ring.reflex, shapes, concave_only)) as advance:
+        for block in enumerate_pairs(
+            policy,
+            shapes=shapes,
+            concave_only=concave_only,
+            parallel_classes=classes,
+            edge_directions=directions,
+            chunk_rows=chunk_rows,
+            max_pairs=max_rows,
+            progress=advance,
+        ):
+            table = _block_table(policy, block, include_stretching, allowed)
+            if len(table):
+                yield table
     if stats is not None:
         stats.add(policy.stats)
 

@@ -69,6 +69,7 @@ def enumerate_pairs(
     edge_directions: EdgeDirections | None = None,
     chunk_rows: int | None = None,
     max_pairs: int | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> Iterator[PairBlock]:
     """Visit every candidate of the given shapes, row by row, and yield the accepted ones.
 
@@ -78,7 +79,8 @@ def enumerate_pairs(
     candidates by an exact cone range query; without them every pair is tested, as the twin
     does. Blocks are yielded every ``chunk_rows`` rows (all at once when ``None``), and
     as soon as ``max_pairs`` accepted pairs have gathered (so that a block's later interval
-    work stays bounded however long the rows are).
+    work stays bounded however long the rows are). ``progress`` is called with 1 after
+    each row (:func:`rows_to_visit` counts them).
     """
     ring = policy.ring
     size = ring.size
@@ -117,6 +119,8 @@ def enumerate_pairs(
                         cols_out.append(accepted)
                         kinds_out.append(np.full(len(accepted), kind_index))
                         pending += len(accepted)
+            if progress is not None:
+                progress(1)
             full = (chunk_rows is not None and count % chunk_rows == 0) or (
                 max_pairs is not None and pending >= max_pairs
             )
@@ -211,6 +215,14 @@ def _angular_compare(u: tuple[int, int], v: tuple[int, int]) -> int:
         return -1 if half_u < half_v else 1
     cross = u[0] * v[1] - u[1] * v[0]
     return -1 if cross > 0 else (1 if cross < 0 else 0)
+
+
+def rows_to_visit(reflex: Any, shapes: tuple[str, ...], concave_only: bool) -> int:
+    """How many rows :func:`enumerate_pairs` visits for these shapes (``reflex``: the ring's
+    concavity flags)."""
+    size = len(reflex)
+    vertex_rows = int(np.count_nonzero(reflex)) if concave_only else size
+    return sum(size if shape == "edge-edge" else vertex_rows for shape in shapes)
 
 
 def plan_for_types(types: frozenset[int]) -> tuple[tuple[str, ...], bool]:

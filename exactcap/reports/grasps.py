@@ -21,6 +21,7 @@ from exactcap.grasps.equilibrium import GraspKind
 from exactcap.grasps.intervals import CapturingInterval
 from exactcap.grasps.model import Grasp, GraspType, StretchingChoice, features_label
 from exactcap.grasps.table import GraspTable
+from exactcap.progress import task
 from exactcap.reports.formatting import (
     TextTable,
     compact_dumps,
@@ -138,8 +139,11 @@ def write_report(
     lines.append("")
     ranked = TextTable(["#", "type", "features", "fingers", "lo", "hi", "width", "lo^2", "hi^2"])
     others = TextTable(["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"])
-    for is_ranked, cells in _text_cells(analysis, limit):
-        (ranked if is_ranked else others).add(cells)
+    total = len(analysis.table) if limit is None else min(limit, len(analysis.table))
+    with task("laying out the report (grasps)", total) as advance:
+        for is_ranked, cells in _text_cells(analysis, limit):
+            (ranked if is_ranked else others).add(cells)
+            advance(1)
     if len(ranked):
         lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
         write("\n".join(lines) + "\n")
@@ -260,9 +264,12 @@ def write_analysis_json(
 
     separator = ""
     rows, pieces = TableRows(texts, table), JsonPieces(texts, INDENTED)
-    for block in json_texts(rows, pieces, fallback, limit):
-        write(separator + ",\n".join(block))
-        separator = ",\n"
+    total = len(table) if limit is None else min(limit, len(table))
+    with task("writing JSON (grasps)", total) as advance:
+        for block in json_texts(rows, pieces, fallback, limit):
+            write(separator + ",\n".join(block))
+            separator = ",\n"
+            advance(len(block))
     write("\n  ]" + text[cut + 2 :])
 
 

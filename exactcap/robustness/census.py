@@ -27,9 +27,10 @@ from exactcap.grasps.decisions import (
     vertex_edge_decisions,
     vertex_vertex_decisions,
 )
-from exactcap.grasps.enumeration import plan_for_types
+from exactcap.grasps.enumeration import plan_for_types, rows_to_visit
 from exactcap.grasps.equilibrium import GraspKind
 from exactcap.grasps.policies import UNCERTIFIED, flags_exact
+from exactcap.progress import task
 from exactcap.robustness.decision_records import DecisionRecord, certified_signs
 from exactcap.robustness.twin_ring import TwinRing
 
@@ -64,34 +65,49 @@ def census(ring: TwinRing, max_listed: int, types: frozenset[int] | None = None)
         (vertex_edge_decisions, VERTEX_EDGE_REQUIREMENTS, "vertex-edge"),
         (edge_edge_decisions, EDGE_EDGE_REQUIREMENTS, "edge-edge"),
     )
-    for build, requirements, shape in plans:
-        if shape not in shapes:
-            continue
-        for rows, columns in _blocks(ring.ring.size, shape, vertices):
-            ok = _certified(ring, build, requirements, rows, columns)
-            total += len(columns)
-            certified += int(np.count_nonzero(ok))
-            for index in np.flatnonzero(~ok)[: max(0, max_listed - len(fragile))]:
-                row, column = int(rows[index]), int(columns[index])
-                subject = _subject(ring, shape, row, column)
-                records = [
-                    record
-                    for kind in GraspKind
-                    for record in ring.records(build, row, column, requirements, kind, subject)
-                ]
-                # Both kinds test the same expressions: list each once (squeezing first).
-                uncertain: dict[str, DecisionRecord] = {}
-                for record in records:
-                    if record.status != "certified":
-                        uncertain.setdefault(record.name, record)
-                fragile.append((subject, tuple(uncertain.values())))
+    rows_total = rows_to_visit(ring.ring.reflex, shapes, concave_only)
+    with task("census (rows)", rows_total) as advance:
+        for build, requirements, shape in plans:
+            if shape not in shapes:
+                continue
+            for rows, columns, rows_done in _blocks(ring.ring.size, shape, vertices):
+                ok = _certified(ring, build, requirements, rows, columns)
+                total += len(columns)
+                certified += int(np.count_nonzero(ok))
+                for index in np.flatnonzero(~ok)[: max(0, max_listed - len(fragile))]:
+                    row, column = int(rows[index]), int(columns[index])
+                    fragile.append(_uncertain(ring, build, requirements, shape, row, column))
+                advance(rows_done)
     return CandidateCensus(total, certified, fragile)
 
 
-def _blocks(size: int, shape: str, vertices: Any) -> Iterator[tuple[Any, Any]]:
+def _uncertain(
+    ring: TwinRing,
+    build: Any,
+    requirements: dict[str, dict[GraspKind, int]],
+    shape: str,
+    row: int,
+    column: int,
+) -> tuple[str, tuple[DecisionRecord, ...]]:
+    """A candidate's subject and its decisions that are not certified, each listed once."""
+    subject = _subject(ring, shape, row, column)
+    records = [
+        record
+        for kind in GraspKind
+        for record in ring.records(build, row, column, requirements, kind, subject)
+    ]
+    # Both kinds test the same expressions: list each once (squeezing first).
+    uncertain: dict[str, DecisionRecord] = {}
+    for record in records:
+        if record.status != "certified":
+            uncertain.setdefault(record.name, record)
+    return subject, tuple(uncertain.values())
+
+
+def _blocks(size: int, shape: str, vertices: Any) -> Iterator[tuple[Any, Any, int]]:
     """The candidate pairs of one shape, row by row, in blocks of about ``_BLOCK_PAIRS``:
-    ``(rows, columns)`` index arrays. A vertex against every edge not incident to it;
-    two vertices or two edges once each (column after row). ``vertices`` (None: all)
+    ``(rows, columns, rows in the block)``. A vertex against every edge not incident to
+    it; two vertices or two edges once each (column after row). ``vertices`` (None: all)
     limits the vertex rows and columns."""
     every = np.arange(size)
     row_set = every if vertices is None or shape == "edge-edge" else vertices
@@ -106,7 +122,7 @@ def _blocks(size: int, shape: str, vertices: Any) -> Iterator[tuple[Any, Any]]:
             keep = (columns != rows) & ((columns + 1) % size != rows)
         else:
             keep = columns > rows
-        yield rows[keep], columns[keep]
+        yield rows[keep], columns[keep], len(block)
         start += len(block)
 
 

@@ -24,11 +24,18 @@ import numpy as np
 from exactcap.geometry.float_kernel import cross_form, difference, dot_form, edge_direction, value
 from exactcap.grasps.certified_intervals import interval_block, rows_with_interval
 from exactcap.grasps.decisions import RingView, orientation_terms, turn_decisions
-from exactcap.grasps.enumeration import PairBlock, enumerate_pairs, grasp_types, plan_for_types
+from exactcap.grasps.enumeration import (
+    PairBlock,
+    enumerate_pairs,
+    grasp_types,
+    plan_for_types,
+    rows_to_visit,
+)
 from exactcap.grasps.equilibrium import GraspKind
 from exactcap.grasps.intervals import DStarWitness, candidate_plan
 from exactcap.grasps.model import EdgeFeature, Feature, GraspType, StretchingChoice, VertexFeature
 from exactcap.grasps.policies import FloatPolicy
+from exactcap.progress import task
 
 __all__ = [
     "FloatAnalysis",
@@ -184,9 +191,14 @@ def _rows_of(
     shapes, concave_only = plan_for_types(allowed)
     policy = FloatPolicy(ring.eps)
     policy.ring = ring
-    with np.errstate(all="ignore"):
+    total = rows_to_visit(ring.reflex, shapes, concave_only)
+    with np.errstate(all="ignore"), task("float twin (rows)", total) as advance:
         for block in enumerate_pairs(
-            policy, shapes=shapes, concave_only=concave_only, chunk_rows=chunk_rows
+            policy,
+            shapes=shapes,
+            concave_only=concave_only,
+            chunk_rows=chunk_rows,
+            progress=advance,
         ):
             rows = _block_rows(policy, block, include_stretching)
             keep = np.isin(rows.type, sorted(allowed))
