@@ -71,6 +71,7 @@ from typing import TYPE_CHECKING, Literal, Protocol
 from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.cages.free_space import Triangulation, triangulate_free_space
 from exactcap.cages.merge_tree import (
+    IntPairs,
     MergeEvent,
     Ratio,
     SinkEvents,
@@ -283,9 +284,9 @@ class FreeSpaceCover:
                 )
         self.node_values = values
 
-        ends: list[tuple[int, int]] = []
+        ends = IntPairs()
         link_values: list[Ratio] = []
-        link_sources: list[tuple[int, int]] = []
+        link_sources = IntPairs()
         for e, owners in enumerate(tri.edge_triangles):
             if len(owners) != 2:
                 continue
@@ -384,23 +385,30 @@ def openings_from_events(
 ) -> list[GlobalOpenings]:
     """User-unit :class:`GlobalOpenings` from a sweep's events (shared by both covers).
 
-    Witnesses are built once per distinct link or piece (many grasps share an escape).
+    Openings are built once per distinct link or piece (many grasps share an escape) and
+    shared between the grasps: memory grows with the distinct openings, not the grasps.
     """
     frame = ring.frame
-    link_points = functools.cache(link_witness)
-    node_points = functools.cache(node_witness)
 
-    def opening(value: Ratio, points: tuple[FramePoint, FramePoint]) -> Opening:
+    def build(value: Ratio, points: tuple[FramePoint, FramePoint]) -> Opening:
         fingers = (ring.user_point(*points[0]), ring.user_point(*points[1]))
         return Opening(frame.squared_length(Fraction(*value)), fingers)
+
+    @functools.cache
+    def at_link(link: int, value: Ratio) -> Opening:
+        return build(value, link_witness(link))
+
+    @functools.cache
+    def at_piece(piece: int) -> Opening:
+        return build(node_values[piece], node_witness(piece))
 
     out = []
     for event in events:
         if event.escape is None or event.first_merge is None:
             raise InvariantError("a grasp's component never reaches the diagonal")
         merge: MergeEvent = event.first_merge
-        capture = opening(event.escape.value, link_points(event.escape.link))
-        convergence = opening(merge.value, link_points(merge.link))
+        capture = at_link(event.escape.link, event.escape.value)
+        convergence = at_link(merge.link, merge.value)
         other = merge.other_extreme
         if merge.with_root:
             meets: Literal["escape", "grasp", "minimum"] = "escape"
@@ -414,7 +422,7 @@ def openings_from_events(
                 convergence,
                 meets,
                 merge.other_sink,
-                opening(node_values[other], node_points(other)),
+                at_piece(other),
             )
         )
     return out

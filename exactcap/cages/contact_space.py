@@ -30,7 +30,7 @@ from exactcap.cages.capture import (
     require_minimum_at,
     sweep_cover,
 )
-from exactcap.cages.merge_tree import Ratio, ratio_min
+from exactcap.cages.merge_tree import IntPairs, Ratio, ratio_min
 from exactcap.geometry.constructions import nearest_on_segment, squared_distance_to_segment
 from exactcap.geometry.polygon import Ring
 
@@ -65,9 +65,9 @@ class ContactCover:
                     best, ratio_min(to_edge[b][a], to_edge[(b + 1) % n][a])
                 )
         self.node_values = values
-        ends: list[tuple[int, int]] = []
+        ends = IntPairs()
         link_values: list[Ratio] = []
-        self._link_sources: list[tuple[int, int]] = []
+        self._link_sources = IntPairs()
         for v in range(n):
             before = (v - 1) % n
             for b in range(n):

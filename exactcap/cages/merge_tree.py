@@ -31,14 +31,16 @@ sinks' pending events (smaller lists are merged into larger ones).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from array import array
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, overload
 
 from exactcap.errors import InvariantError
 
 __all__ = [
+    "IntPairs",
     "MergeEvent",
     "Ratio",
     "SinkEvents",
@@ -50,6 +52,34 @@ __all__ = [
 
 #: A non-negative rational ``numerator / denominator``, denominator positive.
 Ratio = tuple[int, int]
+
+
+class IntPairs(Sequence[tuple[int, int]]):
+    """A growing list of pairs of machine integers, 16 bytes a pair (a list of tuples
+    takes about 120): the links' ends and sources of a cover, a million at n = 800."""
+
+    def __init__(self) -> None:
+        self._first = array("q")
+        self._second = array("q")
+
+    def append(self, pair: tuple[int, int]) -> None:
+        self._first.append(pair[0])
+        self._second.append(pair[1])
+
+    def __len__(self) -> int:
+        return len(self._first)
+
+    @overload
+    def __getitem__(self, index: int) -> tuple[int, int]: ...
+    @overload
+    def __getitem__(self, index: slice) -> list[tuple[int, int]]: ...
+    def __getitem__(self, index: int | slice) -> tuple[int, int] | list[tuple[int, int]]:
+        if isinstance(index, slice):
+            return list(zip(self._first[index], self._second[index], strict=True))
+        return self._first[index], self._second[index]
+
+    def __iter__(self) -> Iterator[tuple[int, int]]:
+        return zip(self._first, self._second, strict=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -136,10 +166,11 @@ def sweep_merges(
         """Whether ``a`` comes strictly before ``b`` in the sweep's order."""
         return ratio_less(b, a) if descending else ratio_less(a, b)
 
-    parent = list(range(len(node_values)))
-    size = [1] * len(node_values)
-    extreme = list(range(len(node_values)))  # the piece holding each class's extreme
-    has_root = [False] * len(node_values)
+    # Machine-integer arrays: a million pieces at n = 800, 8 bytes each instead of ~36.
+    parent = array("q", range(len(node_values)))
+    size = array("q", [1]) * len(node_values)
+    extreme = array("q", range(len(node_values)))  # the piece holding each class's extreme
+    has_root = bytearray(len(node_values))
     has_root[root] = True
     # Per class, its two deepest basins (pieces) and its two deepest sinks: enough to name
     # the deepest *other* one for any sink, in O(1) per union.
@@ -186,7 +217,9 @@ def sweep_merges(
                 final = find(sinks[s])
                 other_basin = next(p for p in basins[final] if p != sinks[s])
                 other_sink = next((t for t in deepest_sinks.get(final, ()) if t != s), None)
-                first_merge[s] = MergeEvent(level, link, other_basin, has_root[final], other_sink)
+                first_merge[s] = MergeEvent(
+                    level, link, other_basin, bool(has_root[final]), other_sink
+                )
         merging.clear()
 
     def carry(table: dict[int, list[Any]], source: int, target: int) -> None:

@@ -45,7 +45,7 @@ import numpy as np
 
 from exactcap.cages.capture import FramePoint, Opening
 from exactcap.cages.free_space import Triangulation, triangulate_free_space
-from exactcap.cages.merge_tree import Ratio, sweep_merges
+from exactcap.cages.merge_tree import IntPairs, Ratio, sweep_merges
 from exactcap.errors import InvariantError
 from exactcap.geometry.constructions import nearest_on_segment, squared_distance_to_segment
 from exactcap.geometry.polygon import Ring
@@ -90,9 +90,9 @@ class VertexPairCover:
         self.root = size * size
         values[self.root] = (largest + 1, 1)  # above every node: the root is never left
         self.node_values = values
-        ends: list[tuple[int, int]] = []
+        ends = IntPairs()
         link_values: list[Ratio] = []
-        sources: list[tuple[int, int]] = []  # (edge, vertex); edge -1 for a root link
+        sources = IntPairs()  # (edge, vertex); edge -1 for a root link
         for e, (u, w) in enumerate(tri.edges):
             for b in range(size):
                 ends.append((self.node(u, b), self.node(w, b)))
