@@ -87,6 +87,7 @@ from exactcap.geometry.constructions import (
     squared_distance_to_segment,
 )
 from exactcap.geometry.polygon import Point, Ring
+from exactcap.progress import task
 
 if TYPE_CHECKING:
     from exactcap.grasps.analysis import Analysis
@@ -236,20 +237,22 @@ def _edge_triangle_distances(tri: Triangulation) -> list[list[Ratio]]:
     # Segment-to-triangle: zero when the edge touches the triangle (they can only meet
     # at a corner), else the least distance to the triangle's three edges.
     edge_triangle: list[list[Ratio]] = []
-    for e, (a, b) in enumerate(edges):
-        row = []
-        for t, sides in enumerate(tri.triangle_edges):
-            if a in corners[t] or b in corners[t]:
-                row.append(_ZERO)
-            else:
-                f, g, h = sides
-                row.append(
-                    ratio_min(
-                        segment_segment(e, f),
-                        ratio_min(segment_segment(e, g), segment_segment(e, h)),
+    with task("whole polygon: pieces (edges)", len(edges)) as advance:
+        for e, (a, b) in enumerate(edges):
+            row = []
+            for t, sides in enumerate(tri.triangle_edges):
+                if a in corners[t] or b in corners[t]:
+                    row.append(_ZERO)
+                else:
+                    f, g, h = sides
+                    row.append(
+                        ratio_min(
+                            segment_segment(e, f),
+                            ratio_min(segment_segment(e, g), segment_segment(e, h)),
+                        )
                     )
-                )
-        edge_triangle.append(row)
+            edge_triangle.append(row)
+            advance(1)
     return edge_triangle
 
 

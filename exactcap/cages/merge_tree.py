@@ -38,6 +38,7 @@ from fractions import Fraction
 from typing import Any, overload
 
 from exactcap.errors import InvariantError
+from exactcap.progress import task
 
 __all__ = [
     "IntPairs",
@@ -52,6 +53,8 @@ __all__ = [
 
 #: A non-negative rational ``numerator / denominator``, denominator positive.
 Ratio = tuple[int, int]
+#: Links swept between two progress steps.
+_LINKS_PER_STEP = 1 << 14
 
 
 class IntPairs(Sequence[tuple[int, int]]):
@@ -235,44 +238,47 @@ def sweep_merges(
     if descending:
         order.reverse()
     level: Ratio | None = None
-    for link in order:
-        value = link_values[link]
-        if merging and level is not None and value[0] * level[1] != level[0] * value[1]:
-            settle(level)
-        level = value
-        a, b = (find(end) for end in link_ends[link])
-        if a == b:
-            continue
-        is_basin = []
-        for mine, other in ((a, b), (b, a)):
-            if mine in waiting_escape and has_root[other]:
-                event = MergeEvent(value, link, extreme[other], True, None)
-                for s in waiting_escape.pop(mine):
-                    escape[s] = event
-            # Not a basin yet when its extreme is at this very level.
-            is_basin.append(beyond(node_values[extreme[other]], value))
-            if is_basin[-1] and mine in waiting_merge:
-                merging.setdefault(mine, []).extend((s, link) for s in waiting_merge.pop(mine))
-        b_is_basin, a_is_basin = is_basin  # is_basin[0] was about b (other of a)
-        kept_basins = basins.get(a, [extreme[a]]) if a_is_basin else []
-        if b_is_basin:
-            kept_basins = kept_basins + basins.get(b, [extreme[b]])
-        if not kept_basins:  # neither existed below this level: one new class
-            kept_basins = [extreme[a]]
-        if size[a] < size[b]:
-            a, b = b, a
-        parent[b] = a
-        size[a] += size[b]
-        has_root[a] = has_root[a] or has_root[b]
-        if beyond(node_values[extreme[b]], node_values[extreme[a]]):
-            extreme[a] = extreme[b]
-        basins.pop(b, None)
-        basins[a] = deepest_two(kept_basins, deeper)
-        together = deepest_sinks.pop(b, []) + deepest_sinks.get(a, [])
-        if together:
-            deepest_sinks[a] = deepest_two(together, deeper_sink)
-        for table in (waiting_merge, waiting_escape, merging):
-            carry(table, b, a)
+    with task("whole polygon: sweep (links)", len(order)) as advance:
+        for count, link in enumerate(order, start=1):
+            if count % _LINKS_PER_STEP == 0:
+                advance(_LINKS_PER_STEP)
+            value = link_values[link]
+            if merging and level is not None and value[0] * level[1] != level[0] * value[1]:
+                settle(level)
+            level = value
+            a, b = (find(end) for end in link_ends[link])
+            if a == b:
+                continue
+            is_basin = []
+            for mine, other in ((a, b), (b, a)):
+                if mine in waiting_escape and has_root[other]:
+                    event = MergeEvent(value, link, extreme[other], True, None)
+                    for s in waiting_escape.pop(mine):
+                        escape[s] = event
+                # Not a basin yet when its extreme is at this very level.
+                is_basin.append(beyond(node_values[extreme[other]], value))
+                if is_basin[-1] and mine in waiting_merge:
+                    merging.setdefault(mine, []).extend((s, link) for s in waiting_merge.pop(mine))
+            b_is_basin, a_is_basin = is_basin  # is_basin[0] was about b (other of a)
+            kept_basins = basins.get(a, [extreme[a]]) if a_is_basin else []
+            if b_is_basin:
+                kept_basins = kept_basins + basins.get(b, [extreme[b]])
+            if not kept_basins:  # neither existed below this level: one new class
+                kept_basins = [extreme[a]]
+            if size[a] < size[b]:
+                a, b = b, a
+            parent[b] = a
+            size[a] += size[b]
+            has_root[a] = has_root[a] or has_root[b]
+            if beyond(node_values[extreme[b]], node_values[extreme[a]]):
+                extreme[a] = extreme[b]
+            basins.pop(b, None)
+            basins[a] = deepest_two(kept_basins, deeper)
+            together = deepest_sinks.pop(b, []) + deepest_sinks.get(a, [])
+            if together:
+                deepest_sinks[a] = deepest_two(together, deeper_sink)
+            for table in (waiting_merge, waiting_escape, merging):
+                carry(table, b, a)
     if level is not None:
         settle(level)
     return [SinkEvents(m, e) for m, e in zip(first_merge, escape, strict=True)]

@@ -116,6 +116,7 @@ def star(tmp_path_factory: pytest.TempPathFactory) -> Path:
         (["analyse", "{star}", "--json"], b"exact search"),
         (["analyse", "{star}"], b"laying out the report"),
         (["check", "{star}"], b"census"),
+        (["analyse", "{star}", "--global", "--types", "1,2"], b"whole polygon: sweep"),
     ],
 )
 def test_progress_on_a_terminal_only(star: Path, arguments: list[str], label: bytes) -> None:
