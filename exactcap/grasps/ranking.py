@@ -39,32 +39,31 @@ __all__ = ["feature_key", "grasp_key", "order_table", "rank_by_width", "sort_gra
 
 # -- rows of a grasp table (the analysis) ---------------------------------------------------
 def _feature_keys(ring: Ring, table: GraspTable) -> np.ndarray:
-    """Sort keys ``(kind, type, f1 kind, f1 index, f2 kind, f2 index)`` in user indices."""
-    count = len(table)
-    user = np.asarray(ring.user_vertex)
-    single = all(len(chain) == 1 for chain in ring.user_chain)
-    edge_user = np.asarray([chain[0] for chain in ring.user_chain])
-    keys = np.zeros((count, 6), dtype=np.int64)
-    keys[:, 0] = table.kind
-    keys[:, 1] = table.type
-    vv = table.shape == 0
-    ve = table.shape == 1
-    ee = table.shape == 2
-    keys[vv, 2], keys[vv, 3] = 0, user[table.first[vv]]
-    keys[vv, 4], keys[vv, 5] = 0, user[table.second[vv]]
-    keys[ve, 2], keys[ve, 3] = 0, user[table.first[ve]]
-    keys[ve, 4] = 1
-    keys[ee, 2], keys[ee, 4] = 1, 1
-    if single:
-        keys[ve, 5] = edge_user[table.second[ve]]
-        a, b = edge_user[table.first[ee]], edge_user[table.second[ee]]
-        keys[ee, 3], keys[ee, 5] = np.minimum(a, b), np.maximum(a, b)
-    else:  # merged chains: the user edge holding the finger needs the exact point
-        for row in np.flatnonzero(ve | ee):
+    """One int64 sort key per row: ``(kind, type, f1 is an edge, f1 index, f2 is an edge,
+    f2 index)`` in user indices, packed so that integer order is their lexicographic
+    order (sorting one column instead of six). Two edges are keyed in index order."""
+    user = np.asarray(ring.user_vertex, dtype=np.int64)
+    edge_user = np.asarray([chain[0] for chain in ring.user_chain], dtype=np.int64)
+    shape, first, second = table.shape, table.first, table.second
+    first_edge, second_edge = shape == 2, shape >= 1
+    first_index = np.where(first_edge, edge_user[first], user[first])
+    second_index = np.where(second_edge, edge_user[second], user[second])
+    if not all(len(chain) == 1 for chain in ring.user_chain):
+        # Merged chains: the user edge holding the finger needs the exact point.
+        for row in np.flatnonzero(second_edge):
             features = table.grasp(ring, int(row)).features
-            keys[row, 3] = features[0].index if ee[row] else keys[row, 3]
-            keys[row, 5] = features[1].index
-    return keys
+            if first_edge[row]:
+                first_index[row] = features[0].index
+            second_index[row] = features[1].index
+    low = np.where(first_edge, np.minimum(first_index, second_index), first_index)
+    high = np.where(first_edge, np.maximum(first_index, second_index), second_index)
+    span = int(max(int(user.max(initial=0)), int(edge_user.max(initial=0)))) + 1
+    # kind < 2, type < 8, flags < 2, indices < span: the packed key stays below 64 span^2,
+    # inside int64 for any polygon the limits admit (span <= 10^7).
+    key = table.kind.astype(np.int64) * 8 + table.type
+    key = (key * 2 + first_edge) * span + low
+    packed: np.ndarray = (key * 2 + second_edge) * span + high
+    return packed
 
 
 def order_table(ring: Ring, table: GraspTable) -> tuple[GraspTable, int]:
@@ -77,7 +76,7 @@ def order_table(ring: Ring, table: GraspTable) -> tuple[GraspTable, int]:
     keys = _feature_keys(ring, table)
     ranked = np.flatnonzero(table.witness >= 0)
     rest = np.flatnonzero(table.witness < 0)
-    rest = rest[np.lexsort(keys[rest].T[::-1])]
+    rest = rest[np.argsort(keys[rest], kind="stable")]
     ranked = _rank(ring, table, keys, ranked)
     return table.take(np.concatenate([ranked, rest]).astype(np.int64)), len(ranked)
 
@@ -86,8 +85,8 @@ def _width_enclosures(
     ring: Ring, table: GraspTable, rows: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Float enclosures of ``sqrt(hi2) - sqrt(lo2)`` (frame units) for the given rows."""
-    lo2 = table.lo2[rows].copy()
-    hi2 = table.hi2[rows].copy()
+    lo2 = table.lo2[rows]  # fancy indexing copies: the table is not written to
+    hi2 = table.hi2[rows]
     scale2 = ring.frame.scale**2
     if table.exact:
         position_of = np.full(len(table), -1, dtype=np.int64)
@@ -118,7 +117,7 @@ def _rank(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> 
     if len(rows) == 0:
         return rows
     low, high = _width_enclosures(ring, table, rows)
-    order = np.lexsort((*keys[rows].T[::-1], -high))  # highest upper bound first
+    order = np.lexsort((keys[rows], -high))  # highest upper bound first
     rows, low, high = rows[order], low[order], high[order]
     running_low = np.minimum.accumulate(low)
     starts = np.flatnonzero(np.concatenate([[True], high[1:] < running_low[:-1]]))
@@ -126,23 +125,36 @@ def _rank(ring: Ring, table: GraspTable, keys: np.ndarray, rows: np.ndarray) -> 
     # Singleton clusters are already in their place, and so are clusters of rows with one
     # and the same exact (lo^2, hi^2) (congruent features, as in combs): they tie, and the
     # lexsort put them in key order. Only the others need exact work.
-    uniform = _uniform_clusters(table, rows, starts)
+    uniform = _uniform_clusters(table, rows, starts, ends)
     multiple = (ends - starts > 1) & ~uniform
     for start, end in zip(starts[multiple], ends[multiple], strict=True):
         rows[start:end] = _exactly_sorted_rows(ring, table, keys, rows[start:end])
     return rows
 
 
-def _uniform_clusters(table: GraspTable, rows: np.ndarray, starts: np.ndarray) -> np.ndarray:
-    """For each cluster, whether all its rows have the same proven-exact ``(lo^2, hi^2)``."""
-    lo2, hi2 = table.lo2[rows], table.hi2[rows]
+def _uniform_clusters(
+    table: GraspTable, rows: np.ndarray, starts: np.ndarray, ends: np.ndarray
+) -> np.ndarray:
+    """For each cluster, whether all its rows have the same proven-exact ``(lo^2, hi^2)``
+    (looked at only for clusters of more than one row; singletons need no exact work)."""
+    uniform = np.ones(len(starts), dtype=bool)
+    several = np.flatnonzero(ends - starts > 1)
+    if not len(several):
+        return uniform
+    sizes = ends[several] - starts[several]
+    # The positions of the rows of those clusters, cluster after cluster.
+    offsets = np.repeat(starts[several] - np.cumsum(sizes) + sizes, sizes)
+    positions = offsets + np.arange(int(sizes.sum()))
+    members = rows[positions]
+    lo2, hi2 = table.lo2[members], table.hi2[members]
     exact_point = (lo2[:, 0] == lo2[:, 1]) & (hi2[:, 0] == hi2[:, 1])
     if table.exact:  # rows the fallback computed carry no proven float values
-        exact_point &= ~np.isin(rows, np.fromiter(table.exact, dtype=np.int64))
-    cluster = np.repeat(np.arange(len(starts)), np.diff(np.append(starts, len(rows))))
-    first = starts[cluster]
+        exact_point &= ~np.isin(members, np.fromiter(table.exact, dtype=np.int64))
+    local_starts = np.cumsum(sizes) - sizes
+    first = np.repeat(local_starts, sizes)
     same = exact_point & (lo2[:, 0] == lo2[first, 0]) & (hi2[:, 0] == hi2[first, 0])
-    return np.logical_and.reduceat(same, starts)
+    uniform[several] = np.logical_and.reduceat(same, local_starts)
+    return uniform
 
 
 def _exact_pairs(
@@ -214,7 +226,7 @@ def _exactly_sorted_rows(
         while end < len(pairs) and wider_first(pairs[start], pairs[end]) == 0:
             end += 1
         tied = np.array([row for pair in pairs[start:end] for row in groups[pair]], dtype=np.int64)
-        ordered += tied[np.lexsort(keys[tied].T[::-1])].tolist()
+        ordered += tied[np.argsort(keys[tied], kind="stable")].tolist()
         start = end
     return ordered
 

@@ -71,10 +71,16 @@ def test_uniform_clusters_are_exactly_the_clusters_of_one_exact_pair() -> None:
     assert len(same) >= 2
     rows = np.array([*same, same[0], other, same[1]], dtype=np.int64)
     starts = np.array([0, len(same)], dtype=np.int64)  # cluster 0: one pair; cluster 1: two
-    assert _uniform_clusters(table, rows, starts).tolist() == [True, False]
+    ends = np.array([len(same), len(rows)], dtype=np.int64)
+    assert _uniform_clusters(table, rows, starts, ends).tolist() == [True, False]
+    # Clusters in any order and singletons among them (true: nothing to sort).
+    shuffled = np.array([other, *same, same[0], other], dtype=np.int64)
+    starts, ends = np.array([0, 1, 1 + len(same)]), np.array([1, 1 + len(same), len(shuffled)])
+    assert _uniform_clusters(table, shuffled, starts, ends).tolist() == [True, True, False]
     table.exact[int(same[0])] = None  # type: ignore[assignment]  # a fallback row: not proven
     try:
-        assert _uniform_clusters(table, rows[: len(same)], starts[:1]).tolist() == [False]
+        whole = (np.array([0]), np.array([len(same)]))
+        assert _uniform_clusters(table, rows[: len(same)], *whole).tolist() == [False]
     finally:
         del table.exact[int(same[0])]
 
