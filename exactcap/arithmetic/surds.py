@@ -75,7 +75,8 @@ class SqrtTower(Scoped):
 
     def __init__(self) -> None:
         self._radicands: list[Surd] = []
-        self._names: list[str] = []
+        self._names: list[str | None] = []  # None: not formatted yet (see name())
+        self._names_view: tuple[str, ...] = ()
         self._keys: dict[object, int] = {}
         self._enclosures: dict[tuple[int, int], tuple[int, int]] = {}
         self.decisions: list[ExactDecision] | None = None
@@ -127,7 +128,7 @@ class SqrtTower(Scoped):
         key = ("surd", tuple(sorted(element.terms.items())))
         index = self._keys.get(key)
         if index is None:
-            index = self._new_symbol(key, element, f"sqrt({element})")
+            index = self._new_symbol(key, element, None)
         return Surd(self, {(index,): _ONE})
 
     def _sqrt_rational(self, value: Fraction) -> Surd:
@@ -167,7 +168,7 @@ class SqrtTower(Scoped):
         first, second = self._sqrt_rational(x), self._sqrt_rational(y)
         return first + second if b > 0 else first - second
 
-    def _new_symbol(self, key: object, radicand: Surd, name: str) -> int:
+    def _new_symbol(self, key: object, radicand: Surd, name: str | None) -> int:
         index = len(self._radicands)
         self._radicands.append(radicand)
         self._names.append(name)
@@ -176,8 +177,18 @@ class SqrtTower(Scoped):
 
     @property
     def symbols(self) -> tuple[str, ...]:
-        """Printable names of the symbols, in order."""
-        return tuple(self._names)
+        """Printable names of the symbols, in order (rebuilt only after a new symbol)."""
+        if len(self._names_view) != len(self._names):
+            self._names_view = tuple(self.name(k) for k in range(len(self._names)))
+        return self._names_view
+
+    def name(self, symbol: int) -> str:
+        """The printable name of ``symbol``, ``sqrt(radicand)``, formatted on first use (most
+        symbols of a large analysis are never printed)."""
+        name = self._names[symbol]
+        if name is None:
+            name = self._names[symbol] = f"sqrt({self._radicands[symbol]})"
+        return name
 
     def radicand(self, symbol: int) -> Surd:
         """The radicand of symbol ``symbol``."""
@@ -538,7 +549,7 @@ def _format_terms(tower: SqrtTower, terms: Terms) -> str:
         return "0"
     parts: list[str] = []
     for monomial, coefficient in sorted(terms.items(), key=lambda item: (len(item[0]), item[0])):
-        names = "*".join(tower.symbols[s] for s in monomial)
+        names = "*".join(tower.name(s) for s in monomial)
         magnitude = _fraction(abs(coefficient))
         if not monomial:
             text = format_rational(magnitude)

@@ -38,6 +38,14 @@ from fractions import Fraction
 from typing import Literal
 
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
+from exactcap.discs.candidates import (
+    FeatureFloats,
+    arc_corner_pairs,
+    piece_pairs,
+    type1_pairs,
+    type2_pairs,
+)
+from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least
 from exactcap.discs.grown import GrownBoundary, GrownCorner, grow
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Polygon
@@ -168,58 +176,77 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
     """
     tower = boundary.tower
     corners = [c for c in boundary.corners if c.reflex]
+    floats = FeatureFloats.of(boundary) if boundary.prefilter else None
+    doubles = PointDoubles() if boundary.prefilter else None
+    count = len(boundary.pieces)
     found: list[DiscGrasp] = []
-    for i, m in enumerate(corners):
-        for n in corners[i + 1 :]:
-            with tower.scope("type 1", boundary.corner_key(m), boundary.corner_key(n)):
-                kind = _type1_kind(boundary, m, n)
-                if kind == "squeezing" or (kind == "stretching" and include_stretching):
-                    found.append(_type1(boundary, m, n, kind))
-    for m in corners:
-        for index, piece in enumerate(boundary.pieces):
-            if piece.kind != "edge" or index in (m.index, (m.index - 1) % len(boundary.pieces)):
-                continue
-            with tower.scope("type 2", boundary.corner_key(m), boundary.piece_key(index)):
-                foot = _type2_foot(boundary, m, index)
-                if foot is not None:
-                    found.append(_type2(boundary, m, index, foot))
+    if floats is not None:
+        corner_pairs = type1_pairs(floats, include_stretching)
+    else:
+        corner_pairs = [(i, j) for i in range(len(corners)) for j in range(i + 1, len(corners))]
+    for i, j in corner_pairs:
+        m, n = corners[i], corners[j]
+        with tower.scope("type 1", boundary.corner_key(m), boundary.corner_key(n)):
+            kind = _type1_kind(boundary, m, n)
+            if kind == "squeezing" or (kind == "stretching" and include_stretching):
+                found.append(_type1(boundary, m, n, kind, doubles))
+    if floats is not None:
+        edge_pairs = type2_pairs(floats)
+    else:
+        edge_pairs = [(i, k) for i in range(len(corners)) for k in range(count)]
+    for i, index in edge_pairs:
+        m = corners[i]
+        if boundary.pieces[index].kind != "edge" or index in (m.index, (m.index - 1) % count):
+            continue
+        with tower.scope("type 2", boundary.corner_key(m), boundary.piece_key(index)):
+            foot = _type2_foot(boundary, m, index)
+            if foot is not None:
+                found.append(_type2(boundary, m, index, foot, doubles))
     covered = [g for g in found if g.interval is not None]
     with tower.scope("ranking"):
         covered.sort(key=functools.cmp_to_key(_wider_first))
     rest = [g for g in found if g.interval is None]
-    return DiscAnalysis(boundary, tuple(covered + rest), tuple(_other_equilibria(boundary)))
+    return DiscAnalysis(boundary, tuple(covered + rest), tuple(_other_equilibria(boundary, floats)))
 
 
-def _other_equilibria(boundary: GrownBoundary) -> list[DiscEquilibrium]:
-    """Squeezing types 3-6, in boundary order. O(p^2 + c p) exact tests."""
+def _other_equilibria(
+    boundary: GrownBoundary, floats: FeatureFloats | None
+) -> list[DiscEquilibrium]:
+    """Squeezing types 3-6, in boundary order. O(p^2 + c p) exact tests, or only those of the
+    pairs ``floats`` cannot rule out."""
     pieces = boundary.pieces
     count = len(pieces)
     corners = [c for c in boundary.corners if c.reflex]
     found: list[DiscEquilibrium] = []
     tower = boundary.tower
-    for i in range(count):
-        for j in range(i + 1, count):
-            kinds = (pieces[i].kind, pieces[j].kind)
-            with tower.scope("pieces", boundary.piece_key(i), boundary.piece_key(j)):
-                if kinds == ("edge", "edge"):
-                    pair = _parallel_edges(boundary, i, j)
-                elif kinds == ("arc", "arc"):
-                    pair = _arc_arc(boundary, i, j)
-                else:
-                    arc, edge = (i, j) if kinds[0] == "arc" else (j, i)
-                    pair = _arc_edge(boundary, arc, edge)
-            if pair is not None:
-                found.append(pair)
-    for arc in range(count):
-        if pieces[arc].kind != "arc":
+    if floats is not None:
+        pairs = piece_pairs(floats)
+    else:
+        pairs = [(i, j) for i in range(count) for j in range(i + 1, count)]
+    for i, j in pairs:
+        kinds = (pieces[i].kind, pieces[j].kind)
+        with tower.scope("pieces", boundary.piece_key(i), boundary.piece_key(j)):
+            if kinds == ("edge", "edge"):
+                pair = _parallel_edges(boundary, i, j)
+            elif kinds == ("arc", "arc"):
+                pair = _arc_arc(boundary, i, j)
+            else:
+                arc, edge = (i, j) if kinds[0] == "arc" else (j, i)
+                pair = _arc_edge(boundary, arc, edge)
+        if pair is not None:
+            found.append(pair)
+    if floats is not None:
+        arc_corners = arc_corner_pairs(floats)
+    else:
+        arc_corners = [(a, k) for a in range(count) for k in range(len(corners))]
+    for arc, k in arc_corners:
+        corner = corners[k]
+        if pieces[arc].kind != "arc" or corner.index in (arc, (arc + 1) % count):
             continue
-        for corner in corners:
-            if corner.index in (arc, (arc + 1) % count):
-                continue
-            with tower.scope("type 5", boundary.piece_key(arc), boundary.corner_key(corner)):
-                pair = _arc_corner(boundary, arc, corner)
-            if pair is not None:
-                found.append(pair)
+        with tower.scope("type 5", boundary.piece_key(arc), boundary.corner_key(corner)):
+            pair = _arc_corner(boundary, arc, corner)
+        if pair is not None:
+            found.append(pair)
     return found
 
 
@@ -438,9 +465,22 @@ def _rays(boundary: GrownBoundary, corner: GrownCorner) -> list[tuple[str, SurdP
     ]
 
 
-def _interval(lo2: Surd, candidates: list[tuple[Surd, str]], tower: SqrtTower) -> DiscInterval:
-    hi2, attained = candidates[0]
-    for value, label in candidates[1:]:
+def _interval(
+    lo2: Surd,
+    candidates: list[tuple[Candidate, str]],
+    tower: SqrtTower,
+    doubles: PointDoubles | None,
+) -> DiscInterval:
+    """``[|mn|, D*]`` with ``D*^2`` the least candidate, attained by the first least one.
+
+    With ``doubles``, only the candidates that :func:`possibly_least` keeps are computed
+    exactly (the same minimum and the same first candidate attaining it)."""
+    if doubles is not None:
+        keep = possibly_least([c for c, _ in candidates], doubles)
+        candidates = [c for c, kept in zip(candidates, keep, strict=True) if kept]
+    values = [(_candidate_distance2(c), label) for c, label in candidates]
+    hi2, attained = values[0]
+    for value, label in values[1:]:
         hi2, kept = hi2.minimum(value)  # ties need no decision: both give the same D*
         if not kept:
             attained = label
@@ -449,24 +489,43 @@ def _interval(lo2: Surd, candidates: list[tuple[Surd, str]], tower: SqrtTower) -
     return DiscInterval(lo2, hi2, tower.sqrt(lo2), tower.sqrt(hi2), attained)
 
 
-def _type1(boundary: GrownBoundary, m: GrownCorner, n: GrownCorner, kind: str) -> DiscGrasp:
+def _candidate_distance2(candidate: Candidate) -> Surd:
+    kind, point, origin, u = candidate
+    if kind == "ray":
+        return _ray_distance2(point, origin, u)
+    return _line_distance2(point, origin, u)
+
+
+def _type1(
+    boundary: GrownBoundary,
+    m: GrownCorner,
+    n: GrownCorner,
+    kind: str,
+    doubles: PointDoubles | None = None,
+) -> DiscGrasp:
     lo2 = _distance2(m.point, n.point)
     interval = None
     covered = (
         kind == "squeezing" and _straight_corner(boundary, m) and _straight_corner(boundary, n)
     )
     if covered:
-        candidates = []
+        candidates: list[tuple[Candidate, str]] = []
         for here, there in ((m, n), (n, m)):
             rays = _rays(boundary, there)
             for label, end, _ in _rays(boundary, here):
                 for _, _, u in rays:
-                    candidates.append((_ray_distance2(end, there.point, u), f"end of {label}"))
-        interval = _interval(lo2, candidates, boundary.tower)
+                    candidates.append((("ray", end, there.point, u), f"end of {label}"))
+        interval = _interval(lo2, candidates, boundary.tower, doubles)
     return DiscGrasp(1, kind, m.index, n.index, (m.point, n.point), lo2, interval, covered)  # type: ignore[arg-type]
 
 
-def _type2(boundary: GrownBoundary, m: GrownCorner, index: int, foot: SurdPoint) -> DiscGrasp:
+def _type2(
+    boundary: GrownBoundary,
+    m: GrownCorner,
+    index: int,
+    foot: SurdPoint,
+    doubles: PointDoubles | None = None,
+) -> DiscGrasp:
     lo2 = _distance2(m.point, foot)
     piece = boundary.pieces[index]
     assert piece.direction is not None
@@ -474,16 +533,16 @@ def _type2(boundary: GrownBoundary, m: GrownCorner, index: int, foot: SurdPoint)
     covered = _straight_corner(boundary, m)
     if covered:
         label = boundary.describe_piece(index)
-        candidates = [
-            (_ray_distance2(end, m.point, u), f"end of {label}")
+        candidates: list[tuple[Candidate, str]] = [
+            (("ray", end, m.point, u), f"end of {label}")
             for end in (piece.start, piece.end)
             for _, _, u in _rays(boundary, m)
         ]
         candidates += [
-            (_line_distance2(end, piece.start, piece.direction), f"end of {own}")
+            (("line", end, piece.start, piece.direction), f"end of {own}")
             for own, end, _ in _rays(boundary, m)
         ]
-        interval = _interval(lo2, candidates, boundary.tower)
+        interval = _interval(lo2, candidates, boundary.tower, doubles)
     return DiscGrasp(2, "squeezing", m.index, index, (m.point, foot), lo2, interval, covered)
 
 

@@ -34,13 +34,17 @@ from __future__ import annotations
 
 import functools
 import itertools
-from collections.abc import Sequence
+import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Literal
 
+import numpy as np
+
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
+from exactcap.discs.boxes import EdgeBoxes, box_arrays, down_up, meeting_pairs, rounded_point
 from exactcap.errors import InputError, InvariantError, PolygonError
 from exactcap.geometry.polygon import Polygon
 
@@ -110,6 +114,9 @@ class GrownBoundary:
     pieces: tuple[GrownPiece, ...]
     corners: tuple[GrownCorner, ...]
     radius_value: Any = None  # the radius in the tower's arithmetic (the twin's float)
+    #: Whether consumers may skip work by rigorous float filters (off for the checker, whose
+    #: exact and float runs must take the same signs in the same order).
+    prefilter: bool = False
 
     def corner_key(self, corner: GrownCorner) -> tuple[object, ...]:
         """A name for a corner that does not depend on piece numbering: origin and sources."""
@@ -222,15 +229,17 @@ def build_grown_boundary(
             arc = GrownPiece("arc", following, ends[k], starts[following], centre=points[following])
             raw.append(_Raw(arc, []))
     _split_at_intersections(raw, r, prefilter)
-    kept = [
-        (index, sub)
-        for index, item in enumerate(raw)
-        for sub in _sub_pieces(item)
-        if _on_boundary(_interior_point(sub, r), points, r, prefilter, _own_edges(sub, n))
-    ]
-    loop = _outer_loop(kept, raw, points, r)
+    boxes = EdgeBoxes(points, r) if prefilter else None
+    kept = []
+    for index, item in enumerate(raw):
+        for sub in _sub_pieces(item):
+            inside = _interior_point(sub, r)
+            edges = boxes.near(inside) if boxes is not None else range(n)
+            if _on_boundary(inside, points, r, edges, _own_edges(sub, n)):
+                kept.append((index, sub))
+    loop = _outer_loop(kept, raw, points, r, prefilter)
     pieces, corners = _corners(loop, raw)
-    return GrownBoundary(polygon, radius, tower, tuple(pieces), tuple(corners), r)
+    return GrownBoundary(polygon, radius, tower, tuple(pieces), tuple(corners), r, prefilter)
 
 
 def _radius(value: object) -> Fraction:
@@ -253,40 +262,34 @@ def _sign(value: Any) -> int:
     return int(value.sign())
 
 
-def _bounds(value: Any) -> tuple[Fraction, Fraction]:
-    """Rationals certainly enclosing ``value`` (not a decision: used only to skip work)."""
-    if isinstance(value, (int, Fraction)):
-        return Fraction(value), Fraction(value)
-    low, high = value.enclosure(32)
-    return low, high
-
-
-Box = tuple[Fraction, Fraction, Fraction, Fraction]
-
-
-def _box(piece: GrownPiece, r: Any) -> Box:
-    radius = _bounds(r)[1]
+def _box(piece: GrownPiece, r: Any) -> tuple[float, float, float, float]:
+    """Doubles ``(x_lo, y_lo, x_hi, y_hi)`` certainly enclosing the piece (to skip work)."""
     if piece.kind == "arc":
         assert piece.centre is not None
-        (x_low, x_high), (y_low, y_high) = _bounds(piece.centre[0]), _bounds(piece.centre[1])
-        return x_low - radius, y_low - radius, x_high + radius, y_high + radius
-    xs = [b for p in (piece.start, piece.end) for b in _bounds(p[0])]
-    ys = [b for p in (piece.start, piece.end) for b in _bounds(p[1])]
+        (x_lo, x_hi), (y_lo, y_hi) = down_up(piece.centre[0]), down_up(piece.centre[1])
+        radius = down_up(r)[1]
+        below, above = -math.inf, math.inf
+        return (
+            math.nextafter(x_lo - radius, below),
+            math.nextafter(y_lo - radius, below),
+            math.nextafter(x_hi + radius, above),
+            math.nextafter(y_hi + radius, above),
+        )
+    xs = [b for p in (piece.start, piece.end) for b in down_up(p[0])]
+    ys = [b for p in (piece.start, piece.end) for b in down_up(p[1])]
     return min(xs), min(ys), max(xs), max(ys)
 
 
-def _disjoint(a: Box, b: Box) -> bool:
-    return a[2] < b[0] or b[2] < a[0] or a[3] < b[1] or b[3] < a[1]
-
-
 def _split_at_intersections(raw: list[_Raw], r: Any, prefilter: bool) -> None:
-    boxes = [_box(item.piece, r) for item in raw] if prefilter else []
     count = len(raw)
+    meets = meeting_pairs(box_arrays([_box(item.piece, r) for item in raw])) if prefilter else None
     for i in range(count):
-        for j in range(i + 1, count):
+        if meets is None:
+            later: Iterable[int] = range(i + 1, count)
+        else:
+            later = (np.nonzero(meets[i, i + 1 :])[0] + (i + 1)).tolist()
+        for j in later:
             if _tangent_neighbours(i, j, count, raw):
-                continue
-            if prefilter and _disjoint(boxes[i], boxes[j]):
                 continue
             on_i, on_j = _intersections(raw[i].piece, raw[j].piece, r)
             raw[i].splits.extend(on_i)
@@ -458,32 +461,21 @@ def _on_boundary(
     point: SurdPoint,
     points: Sequence[tuple[Any, Any]],
     r: Any,
-    prefilter: bool,
+    edges: Iterable[int],
     own: tuple[int, ...] = (),
 ) -> bool:
     """Whether ``point`` (on the raw curve, so at distance <= r) is at distance >= r from P.
 
-    ``own`` edges are skipped (see :func:`_own_edges`).
+    Only ``edges`` are tested: all of them, or those a rigorous box test could not put
+    farther than ``r`` (:class:`~exactcap.discs.boxes.EdgeBoxes`). ``own`` edges are skipped
+    (see :func:`_own_edges`).
     """
     n = len(points)
     r2 = r * r
-    x_low = x_high = y_low = y_high = radius = Fraction(0)
-    if prefilter:
-        (x_low, x_high), (y_low, y_high) = _bounds(point[0]), _bounds(point[1])
-        radius = _bounds(r)[1]
-    for k in range(n):
+    for k in edges:
         if k in own:
             continue
-        a, b = points[k], points[(k + 1) % n]
-        if prefilter:
-            # Rigorous skip: the boxes of the point and of the edge are farther apart than r.
-            ax, bx = _bounds(a[0]), _bounds(b[0])
-            ay, by = _bounds(a[1]), _bounds(b[1])
-            gap_x = max(Fraction(0), min(ax[0], bx[0]) - x_high, x_low - max(ax[1], bx[1]))
-            gap_y = max(Fraction(0), min(ay[0], by[0]) - y_high, y_low - max(ay[1], by[1]))
-            if gap_x * gap_x + gap_y * gap_y > radius * radius:
-                continue
-        if _distance2_below(point, a, b, r2):
+        if _distance2_below(point, points[k], points[(k + 1) % n], r2):
             return False
     return True
 
@@ -514,7 +506,17 @@ def _outer_loop(
     raw: list[_Raw],
     points: Sequence[tuple[Any, Any]],
     r: Any,
+    prefilter: bool,
 ) -> list[tuple[int, GrownPiece]]:
+    """The kept sub-pieces in the order of the outer loop, from the lowest point of ``G``.
+
+    With ``prefilter``, a piece's successor is looked for only among the pieces whose start
+    rounds to the same doubles as its end (equal numbers round alike), else among all.
+    """
+    starts: dict[tuple[float, float], list[int]] = {}
+    if prefilter:
+        for position, (_, sub) in enumerate(kept):
+            starts.setdefault(rounded_point(sub.start), []).append(position)
     lowest = min(range(len(points)), key=lambda k: (points[k][1], points[k][0]))
     bottom = (points[lowest][0], points[lowest][1] - r)
     start = None
@@ -531,9 +533,8 @@ def _outer_loop(
     used = {start}
     while True:
         end = loop[-1][1].end
-        following = [
-            position for position, (_, sub) in enumerate(kept) if _same_point(sub.start, end)
-        ]
+        near = starts.get(rounded_point(end), []) if prefilter else range(len(kept))
+        following = [position for position in near if _same_point(kept[position][1].start, end)]
         if len(following) != 1:
             if not following:
                 raise InvariantError("the grown boundary does not close")

@@ -1,0 +1,84 @@
+"""Which IV-B candidate distances may be the least: a certified float filter before surds.
+
+A covered disc grasp's ``D*^2`` is the least of up to eight squared distances, each from a
+far end of a finger's piece to a ray (or, for the edge finger of type 2, a line) through the
+other finger (paper Section IV-B; :mod:`exactcap.discs.grasps`). Computing every candidate in
+square-root arithmetic costs far more than comparing them, and usually one candidate is far
+below the rest. Here each candidate is enclosed in float64 with rigorous bounds
+(:mod:`exactcap.arithmetic.float_filter`) and only those whose lower bound does not exceed
+the least upper bound are kept. Every candidate equal to the true least value is kept
+(its lower bound is below its value, which is below every candidate's upper bound), so the
+exact minimum over the kept ones, in their original order, is the exact minimum over all,
+attained by the same first candidate.
+
+A ray candidate whose direction test (``(point - origin) . u <= 0``) the floats cannot
+decide is enclosed by ``[0, inf]``: kept.
+
+Complexity: O(k) float operations for ``k`` candidates, plus one rounding per new point.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+import numpy as np
+
+from exactcap.arithmetic.float_filter import Enclosed, lower_bounds, upper_bounds
+
+__all__ = ["Candidate", "PointDoubles", "possibly_least"]
+
+#: ``(kind, point, origin, u)``: the squared distance from ``point`` to the ray (``"ray"``)
+#: or line (``"line"``) through ``origin`` along ``u``.
+Candidate = tuple[Literal["ray", "line"], tuple[Any, Any], tuple[Any, Any], tuple[Any, Any]]
+
+
+class PointDoubles:
+    """Correctly rounded doubles of exact points, computed once per point object. O(1) a hit.
+
+    Points are keyed by identity (the grown boundary shares its point tuples), and kept
+    alive by the cache so that an identity is never reused.
+    """
+
+    def __init__(self) -> None:
+        self._cache: dict[int, tuple[tuple[Any, Any], float, float]] = {}
+
+    def __call__(self, point: tuple[Any, Any]) -> tuple[float, float]:
+        hit = self._cache.get(id(point))
+        if hit is None:
+            hit = self._cache[id(point)] = (point, _double(point[0]), _double(point[1]))
+        return hit[1], hit[2]
+
+
+def _double(value: Any) -> float:
+    try:
+        return float(value)
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
+
+
+def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[bool]:
+    """For each candidate, whether it may be the least (see the module docstring). O(k)."""
+    if len(candidates) <= 1:
+        return [True] * len(candidates)
+    rows = [(*doubles(point), *doubles(origin), *doubles(u)) for _, point, origin, u in candidates]
+    table = np.array(rows, dtype=np.float64)
+    px, py, ox, oy, ux, uy = (Enclosed.of_doubles(table[:, k]) for k in range(6))
+    dx, dy = px - ox, py - oy
+    cross = ux * dy - uy * dx
+    perpendicular = (cross * cross) / (ux * ux + uy * uy)
+    low, high = lower_bounds(perpendicular), upper_bounds(perpendicular)
+    rays = np.array([kind == "ray" for kind, *_ in candidates])
+    if rays.any():
+        along = ux * dx + uy * dy
+        behind = upper_bounds(along) <= 0  # certainly <= 0: the distance to the origin
+        ahead = lower_bounds(along) > 0  # certainly > 0: the distance to the line
+        offset2 = dx * dx + dy * dy
+        low = np.where(rays & behind, lower_bounds(offset2), low)
+        high = np.where(rays & behind, upper_bounds(offset2), high)
+        unknown = rays & ~behind & ~ahead
+        low = np.where(unknown, 0.0, low)
+        high = np.where(unknown, math.inf, high)
+    least_high = np.min(high)
+    kept: list[bool] = (~(low > least_high)).tolist()
+    return kept
