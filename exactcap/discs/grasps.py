@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from collections.abc import Iterator
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Literal
@@ -49,6 +50,7 @@ from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least
 from exactcap.discs.grown import GrownBoundary, GrownCorner, grow
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Polygon
+from exactcap.progress import task
 
 __all__ = [
     "DiscAnalysis",
@@ -184,7 +186,7 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
         corner_pairs = type1_pairs(floats, include_stretching)
     else:
         corner_pairs = [(i, j) for i in range(len(corners)) for j in range(i + 1, len(corners))]
-    for i, j in corner_pairs:
+    for i, j in _stepping("disc grasps: corner pairs", corner_pairs):
         m, n = corners[i], corners[j]
         with tower.scope("type 1", boundary.corner_key(m), boundary.corner_key(n)):
             kind = _type1_kind(boundary, m, n)
@@ -194,7 +196,7 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
         edge_pairs = type2_pairs(floats)
     else:
         edge_pairs = [(i, k) for i in range(len(corners)) for k in range(count)]
-    for i, index in edge_pairs:
+    for i, index in _stepping("disc grasps: corner-edge pairs", edge_pairs):
         m = corners[i]
         if boundary.pieces[index].kind != "edge" or index in (m.index, (m.index - 1) % count):
             continue
@@ -223,7 +225,7 @@ def _other_equilibria(
         pairs = piece_pairs(floats)
     else:
         pairs = [(i, j) for i in range(count) for j in range(i + 1, count)]
-    for i, j in pairs:
+    for i, j in _stepping("disc equilibria: piece pairs", pairs):
         kinds = (pieces[i].kind, pieces[j].kind)
         with tower.scope("pieces", boundary.piece_key(i), boundary.piece_key(j)):
             if kinds == ("edge", "edge"):
@@ -239,7 +241,7 @@ def _other_equilibria(
         arc_corners = arc_corner_pairs(floats)
     else:
         arc_corners = [(a, k) for a in range(count) for k in range(len(corners))]
-    for arc, k in arc_corners:
+    for arc, k in _stepping("disc equilibria: arc-corner pairs", arc_corners):
         corner = corners[k]
         if pieces[arc].kind != "arc" or corner.index in (arc, (arc + 1) % count):
             continue
@@ -248,6 +250,14 @@ def _other_equilibria(
         if pair is not None:
             found.append(pair)
     return found
+
+
+def _stepping(label: str, pairs: list[tuple[int, int]]) -> Iterator[tuple[int, int]]:
+    """``pairs``, one progress step each (:mod:`exactcap.progress`)."""
+    with task(label, len(pairs)) as advance:
+        for pair in pairs:
+            yield pair
+            advance(1)
 
 
 # -- predicates -------------------------------------------------------------------------------

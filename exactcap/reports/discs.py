@@ -7,12 +7,14 @@ is the analysis order, so the output is deterministic.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from exactcap._version import __version__
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.arithmetic.surds import Surd, SurdPoint
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
+from exactcap.progress import task
 from exactcap.reports.formatting import polygon_summary, printable
 
 __all__ = ["disc_document", "render_disc_report"]
@@ -64,7 +66,26 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     lines.append("")
     if not analysis.grasps:
         lines.append("No type-1 or type-2 grasp.")
+    total = len(analysis.grasps) + len(analysis.others)
+    with task("laying out the report (disc grasps)", total) as advance:
+        _grasp_lines(analysis, lines, advance)
+    squeezing = [g for g in analysis.grasps if g.kind == "squeezing"]
+    lines.append("")
+    lines.append(
+        f"squeezing: type 1: {sum(g.type == 1 for g in squeezing)}, "
+        f"type 2: {sum(g.type == 2 for g in squeezing)} "
+        f"({sum(g.covered for g in squeezing)} with a proven interval); "
+        f"stretching type 1: {len(analysis.grasps) - len(squeezing)}; "
+        + ", ".join(f"type {t}: {sum(o.type == t for o in analysis.others)}" for t in (3, 4, 5, 6))
+    )
+    return "\n".join(lines) + "\n"
+
+
+def _grasp_lines(analysis: DiscAnalysis, lines: list[str], advance: Callable[[int], None]) -> None:
+    """The report's lines for each grasp and each other equilibrium, appended to ``lines``."""
+    boundary = analysis.boundary
     for number, grasp in enumerate(analysis.grasps, start=1):
+        advance(1)
         first, second = _features(analysis, grasp)
         lines.append(f"#{number} type {grasp.type} {grasp.kind}, immobilizing: {first}; {second}")
         lines.append(f"   fingers {_point(grasp.fingers[0])} and {_point(grasp.fingers[1])}")
@@ -85,6 +106,7 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
         lines.append("")
         lines.append("Other squeezing equilibria (not immobilizing):")
     for other in analysis.others:
+        advance(1)
         first, second = (_feature(analysis, f) for f in other.features)
         distance = boundary.tower.sqrt(other.distance2)
         if other.family is not None:
@@ -93,16 +115,6 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
             assert other.fingers is not None
             where = f"{_point(other.fingers[0])}, {_point(other.fingers[1])}"
         lines.append(f"  type {other.type}: {first}; {second}: {where}; d ~ {_approx(distance)}")
-    squeezing = [g for g in analysis.grasps if g.kind == "squeezing"]
-    lines.append("")
-    lines.append(
-        f"squeezing: type 1: {sum(g.type == 1 for g in squeezing)}, "
-        f"type 2: {sum(g.type == 2 for g in squeezing)} "
-        f"({sum(g.covered for g in squeezing)} with a proven interval); "
-        f"stretching type 1: {len(analysis.grasps) - len(squeezing)}; "
-        + ", ".join(f"type {t}: {sum(o.type == t for o in analysis.others)}" for t in (3, 4, 5, 6))
-    )
-    return "\n".join(lines) + "\n"
 
 
 def _exact(value: Surd) -> dict[str, Any]:

@@ -117,6 +117,7 @@ def star(tmp_path_factory: pytest.TempPathFactory) -> Path:
         (["analyse", "{star}"], b"laying out the report"),
         (["check", "{star}"], b"census"),
         (["analyse", "{star}", "--global", "--types", "1,2"], b"whole polygon: sweep"),
+        (["analyse", "{star}", "--radius", "1/10"], b"disc grasps: corner pairs"),
     ],
 )
 def test_progress_on_a_terminal_only(star: Path, arguments: list[str], label: bytes) -> None:
