@@ -62,6 +62,7 @@ _ZERO = mpq(0)
 _RATIONALS = (int, Fraction, type(_ONE))
 
 _FILTER_BITS = (64, 256)
+_PRODUCT_CACHE_SIZE = 1 << 18
 _SMALL_PRIMES = tuple(p for p in range(2, 200) if all(p % q for q in range(2, math.isqrt(p) + 1)))
 
 
@@ -79,6 +80,7 @@ class SqrtTower(Scoped):
         self._names_view: tuple[str, ...] = ()
         self._keys: dict[object, int] = {}
         self._enclosures: dict[tuple[int, int], tuple[int, int]] = {}
+        self._products: dict[tuple[Monomial, Monomial], Terms] = {}
         self.decisions: list[ExactDecision] | None = None
         #: Signs decided by the interval filter, and by the exact method behind it.
         self.filtered = 0
@@ -461,7 +463,18 @@ def _rational_sqrt(value: Fraction) -> Fraction | None:
 
 
 def _monomial_product(tower: SqrtTower, m1: Monomial, m2: Monomial) -> Terms:
-    """The product of two monomials, reduced: ``s*s`` becomes ``radicand(s)``."""
+    """The product of two monomials, reduced: ``s*s`` becomes ``radicand(s)``; cached in the
+    tower (the result is shared: callers only read it)."""
+    key = (m1, m2)
+    product = tower._products.get(key)
+    if product is None:
+        if len(tower._products) >= _PRODUCT_CACHE_SIZE:
+            tower._products.clear()  # bounded memory; the cache only saves time
+        product = tower._products[key] = _reduced_product(tower, m1, m2)
+    return product
+
+
+def _reduced_product(tower: SqrtTower, m1: Monomial, m2: Monomial) -> Terms:
     common = set(m1) & set(m2)
     rest = tuple(sorted(set(m1) ^ set(m2)))
     if not common:

@@ -26,7 +26,7 @@ import numpy as np
 
 from exactcap.arithmetic.float_filter import Enclosed, lower_bounds, upper_bounds
 
-__all__ = ["Candidate", "PointDoubles", "possibly_least"]
+__all__ = ["Candidate", "PointDoubles", "possibly_least", "possibly_least_each"]
 
 #: ``(kind, point, origin, u)``: the squared distance from ``point`` to the ray (``"ray"``)
 #: or line (``"line"``) through ``origin`` along ``u``.
@@ -59,8 +59,27 @@ def _double(value: Any) -> float:
 
 def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[bool]:
     """For each candidate, whether it may be the least (see the module docstring). O(k)."""
-    if len(candidates) <= 1:
-        return [True] * len(candidates)
+    return possibly_least_each([candidates], doubles)[0]
+
+
+def possibly_least_each(groups: list[list[Candidate]], doubles: PointDoubles) -> list[list[bool]]:
+    """:func:`possibly_least` for each group, in one pass over all candidates. O(total)."""
+    sizes = [len(group) for group in groups]
+    flat = [candidate for group in groups for candidate in group]
+    if not flat:
+        return [[] for _ in groups]
+    low, high = _enclosures(flat, doubles)
+    starts = np.cumsum([0, *sizes[:-1]])
+    nonempty = np.array(sizes) > 0
+    least_high = np.full(len(groups), math.inf)
+    least_high[nonempty] = np.minimum.reduceat(high, starts[nonempty])
+    threshold = np.repeat(least_high, sizes)
+    kept: list[bool] = (~(low > threshold)).tolist()
+    return [kept[start : start + size] for start, size in zip(starts.tolist(), sizes, strict=True)]
+
+
+def _enclosures(candidates: list[Candidate], doubles: PointDoubles) -> tuple[Any, Any]:
+    """Lower and upper bounds of every candidate's squared distance, as arrays."""
     rows = [(*doubles(point), *doubles(origin), *doubles(u)) for _, point, origin, u in candidates]
     table = np.array(rows, dtype=np.float64)
     px, py, ox, oy, ux, uy = (Enclosed.of_doubles(table[:, k]) for k in range(6))
@@ -79,6 +98,4 @@ def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[b
         unknown = rays & ~behind & ~ahead
         low = np.where(unknown, 0.0, low)
         high = np.where(unknown, math.inf, high)
-    least_high = np.min(high)
-    kept: list[bool] = (~(low > least_high)).tolist()
-    return kept
+    return low, high

@@ -46,7 +46,7 @@ from exactcap.discs.candidates import (
     type1_pairs,
     type2_pairs,
 )
-from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least
+from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least_each
 from exactcap.discs.grown import GrownBoundary, GrownCorner, grow
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Polygon
@@ -181,17 +181,18 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
     floats = FeatureFloats.of(boundary) if boundary.prefilter else None
     doubles = PointDoubles() if boundary.prefilter else None
     count = len(boundary.pieces)
-    found: list[DiscGrasp] = []
+    found: list[_Found] = []
     if floats is not None:
         corner_pairs = type1_pairs(floats, include_stretching)
     else:
         corner_pairs = [(i, j) for i in range(len(corners)) for j in range(i + 1, len(corners))]
     for i, j in _stepping("disc grasps: corner pairs", corner_pairs):
         m, n = corners[i], corners[j]
-        with tower.scope("type 1", boundary.corner_key(m), boundary.corner_key(n)):
+        scope = ("type 1", boundary.corner_key(m), boundary.corner_key(n))
+        with tower.scope(*scope):
             kind = _type1_kind(boundary, m, n)
             if kind == "squeezing" or (kind == "stretching" and include_stretching):
-                found.append(_type1(boundary, m, n, kind, doubles))
+                found.append(_type1(boundary, m, n, kind, scope))
     if floats is not None:
         edge_pairs = type2_pairs(floats)
     else:
@@ -200,14 +201,16 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
         m = corners[i]
         if boundary.pieces[index].kind != "edge" or index in (m.index, (m.index - 1) % count):
             continue
-        with tower.scope("type 2", boundary.corner_key(m), boundary.piece_key(index)):
+        scope = ("type 2", boundary.corner_key(m), boundary.piece_key(index))
+        with tower.scope(*scope):
             foot = _type2_foot(boundary, m, index)
             if foot is not None:
-                found.append(_type2(boundary, m, index, foot, doubles))
-    covered = [g for g in found if g.interval is not None]
+                found.append(_type2(boundary, m, index, foot, scope))
+    grasps = _grasps(found, tower, doubles)
+    covered = [g for g in grasps if g.interval is not None]
     with tower.scope("ranking"):
-        covered.sort(key=functools.cmp_to_key(_wider_first))
-    rest = [g for g in found if g.interval is None]
+        covered = _widest_first(covered, boundary.prefilter)
+    rest = [g for g in grasps if g.interval is None]
     return DiscAnalysis(boundary, tuple(covered + rest), tuple(_other_equilibria(boundary, floats)))
 
 
@@ -475,19 +478,47 @@ def _rays(boundary: GrownBoundary, corner: GrownCorner) -> list[tuple[str, SurdP
     ]
 
 
-def _interval(
-    lo2: Surd,
-    candidates: list[tuple[Candidate, str]],
-    tower: SqrtTower,
-    doubles: PointDoubles | None,
-) -> DiscInterval:
-    """``[|mn|, D*]`` with ``D*^2`` the least candidate, attained by the first least one.
+@dataclass(frozen=True)
+class _Found:
+    """A type-1 or type-2 grasp found, with its IV-B candidates (``covered``) not yet reduced
+    to ``D*``: the candidates of all grasps are filtered together."""
 
-    With ``doubles``, only the candidates that :func:`possibly_least` keeps are computed
-    exactly (the same minimum and the same first candidate attaining it)."""
-    if doubles is not None:
-        keep = possibly_least([c for c, _ in candidates], doubles)
-        candidates = [c for c, kept in zip(candidates, keep, strict=True) if kept]
+    type: int
+    kind: str
+    first: int
+    second: int
+    fingers: tuple[SurdPoint, SurdPoint]
+    lo2: Surd
+    covered: bool
+    candidates: list[tuple[Candidate, str]]
+    scope: tuple[object, ...]  # the candidate's decision scope, kept for its interval's signs
+
+    def grasp(self, tower: SqrtTower, keep: list[bool] | None) -> DiscGrasp:
+        """The grasp, its interval the least of the candidates ``keep`` marks (all if None)."""
+        interval = None
+        if self.covered:
+            candidates = self.candidates
+            if keep is not None:
+                candidates = [c for c, kept in zip(candidates, keep, strict=True) if kept]
+            with tower.scope(*self.scope):
+                interval = _interval(self.lo2, candidates, tower)
+        return DiscGrasp(
+            self.type, self.kind, self.first, self.second, self.fingers, self.lo2, interval,  # type: ignore[arg-type]
+            self.covered,
+        )  # fmt: skip
+
+
+def _grasps(found: list[_Found], tower: SqrtTower, doubles: PointDoubles | None) -> list[DiscGrasp]:
+    """The grasps of ``found``, the IV-B candidates filtered by ``doubles`` in one pass."""
+    if doubles is None:
+        return [f.grasp(tower, None) for f in found]
+    covered = [f for f in found if f.covered]
+    keeps = iter(possibly_least_each([[c for c, _ in f.candidates] for f in covered], doubles))
+    return [f.grasp(tower, next(keeps) if f.covered else None) for f in found]
+
+
+def _interval(lo2: Surd, candidates: list[tuple[Candidate, str]], tower: SqrtTower) -> DiscInterval:
+    """``[|mn|, D*]`` with ``D*^2`` the least candidate, attained by the first least one."""
     values = [(_candidate_distance2(c), label) for c, label in candidates]
     hi2, attained = values[0]
     for value, label in values[1:]:
@@ -507,43 +538,34 @@ def _candidate_distance2(candidate: Candidate) -> Surd:
 
 
 def _type1(
-    boundary: GrownBoundary,
-    m: GrownCorner,
-    n: GrownCorner,
-    kind: str,
-    doubles: PointDoubles | None = None,
-) -> DiscGrasp:
+    boundary: GrownBoundary, m: GrownCorner, n: GrownCorner, kind: str, scope: tuple[object, ...]
+) -> _Found:
     lo2 = _distance2(m.point, n.point)
-    interval = None
     covered = (
         kind == "squeezing" and _straight_corner(boundary, m) and _straight_corner(boundary, n)
     )
+    candidates: list[tuple[Candidate, str]] = []
     if covered:
-        candidates: list[tuple[Candidate, str]] = []
         for here, there in ((m, n), (n, m)):
             rays = _rays(boundary, there)
             for label, end, _ in _rays(boundary, here):
                 for _, _, u in rays:
                     candidates.append((("ray", end, there.point, u), f"end of {label}"))
-        interval = _interval(lo2, candidates, boundary.tower, doubles)
-    return DiscGrasp(1, kind, m.index, n.index, (m.point, n.point), lo2, interval, covered)  # type: ignore[arg-type]
+    fingers = (m.point, n.point)
+    return _Found(1, kind, m.index, n.index, fingers, lo2, covered, candidates, scope)
 
 
 def _type2(
-    boundary: GrownBoundary,
-    m: GrownCorner,
-    index: int,
-    foot: SurdPoint,
-    doubles: PointDoubles | None = None,
-) -> DiscGrasp:
+    boundary: GrownBoundary, m: GrownCorner, index: int, foot: SurdPoint, scope: tuple[object, ...]
+) -> _Found:
     lo2 = _distance2(m.point, foot)
     piece = boundary.pieces[index]
     assert piece.direction is not None
-    interval = None
     covered = _straight_corner(boundary, m)
+    candidates: list[tuple[Candidate, str]] = []
     if covered:
         label = boundary.describe_piece(index)
-        candidates: list[tuple[Candidate, str]] = [
+        candidates = [
             (("ray", end, m.point, u), f"end of {label}")
             for end in (piece.start, piece.end)
             for _, _, u in _rays(boundary, m)
@@ -552,10 +574,25 @@ def _type2(
             (("line", end, piece.start, piece.direction), f"end of {own}")
             for own, end, _ in _rays(boundary, m)
         ]
-        interval = _interval(lo2, candidates, boundary.tower, doubles)
-    return DiscGrasp(2, "squeezing", m.index, index, (m.point, foot), lo2, interval, covered)
+    fingers = (m.point, foot)
+    return _Found(2, "squeezing", m.index, index, fingers, lo2, covered, candidates, scope)
 
 
-def _wider_first(a: DiscGrasp, b: DiscGrasp) -> int:
-    assert a.interval is not None and b.interval is not None
-    return (b.interval.width - a.interval.width).sign()
+def _widest_first(covered: list[DiscGrasp], prefilter: bool) -> list[DiscGrasp]:
+    """``covered`` by decreasing exact width, stably. O(g log g) comparisons.
+
+    With ``prefilter``, two widths whose certified integer enclosures (64 bits) are apart
+    are ordered by them; the rest by the exact sign of their difference, as without."""
+    widths = [g.interval.width for g in covered if g.interval is not None]
+    bounds = [w.scaled_enclosure(64) for w in widths] if prefilter else []
+
+    def wider_first(i: int, j: int) -> int:
+        if prefilter:
+            if bounds[i][0] > bounds[j][1]:
+                return -1
+            if bounds[j][0] > bounds[i][1]:
+                return 1
+        return (widths[j] - widths[i]).sign()
+
+    order = sorted(range(len(covered)), key=functools.cmp_to_key(wider_first))
+    return [covered[k] for k in order]
