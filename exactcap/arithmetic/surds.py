@@ -80,7 +80,9 @@ class SqrtTower(Scoped):
         self._names_view: tuple[str, ...] = ()
         self._keys: dict[object, int] = {}
         self._enclosures: dict[tuple[int, int], tuple[int, int]] = {}
-        self._products: dict[tuple[Monomial, Monomial], Terms] = {}
+        self._products: dict[
+            tuple[Monomial, Monomial], tuple[tuple[Monomial, Coefficient], ...]
+        ] = {}
         self.decisions: list[ExactDecision] | None = None
         #: Signs decided by the interval filter, and by the exact method behind it.
         self.filtered = 0
@@ -260,7 +262,10 @@ class Surd(SignOrdered):
         right = self._coerce(other)
         if right is None:
             return NotImplemented
-        return self + (-right)
+        terms = dict(self.terms)
+        for monomial, coefficient in right.terms.items():
+            _accumulate(terms, monomial, -coefficient)
+        return Surd(self.tower, terms)
 
     def __rsub__(self, other: object) -> Surd:
         left = self._coerce(other)
@@ -272,15 +277,20 @@ class Surd(SignOrdered):
         right = self._coerce(other)
         if right is None:
             return NotImplemented
+        left = self
+        if len(left.terms) == 1 and () in left.terms:
+            left, right = right, left  # a rational factor: scale the other's coefficients
         if len(right.terms) == 1 and () in right.terms:
             factor = right.terms[()]
-            return Surd(self.tower, {m: c * factor for m, c in self.terms.items()})
+            return Surd(self.tower, {m: c * factor for m, c in left.terms.items()})
+        tower = self.tower
         terms: Terms = {}
-        for m1, c1 in self.terms.items():
+        for m1, c1 in left.terms.items():
             for m2, c2 in right.terms.items():
-                for monomial, coefficient in _monomial_product(self.tower, m1, m2).items():
-                    _accumulate(terms, monomial, coefficient * c1 * c2)
-        return Surd(self.tower, terms)
+                scale = c1 * c2
+                for monomial, coefficient in _monomial_product(tower, m1, m2):
+                    _accumulate(terms, monomial, scale if coefficient == 1 else coefficient * scale)
+        return Surd(tower, terms)
 
     __rmul__ = __mul__
 
@@ -462,15 +472,17 @@ def _rational_sqrt(value: Fraction) -> Fraction | None:
     return None
 
 
-def _monomial_product(tower: SqrtTower, m1: Monomial, m2: Monomial) -> Terms:
-    """The product of two monomials, reduced: ``s*s`` becomes ``radicand(s)``; cached in the
-    tower (the result is shared: callers only read it)."""
+def _monomial_product(
+    tower: SqrtTower, m1: Monomial, m2: Monomial
+) -> tuple[tuple[Monomial, Coefficient], ...]:
+    """The product of two monomials as terms, reduced: ``s*s`` becomes ``radicand(s)``;
+    cached in the tower."""
     key = (m1, m2)
     product = tower._products.get(key)
     if product is None:
         if len(tower._products) >= _PRODUCT_CACHE_SIZE:
             tower._products.clear()  # bounded memory; the cache only saves time
-        product = tower._products[key] = _reduced_product(tower, m1, m2)
+        product = tower._products[key] = tuple(_reduced_product(tower, m1, m2).items())
     return product
 
 
