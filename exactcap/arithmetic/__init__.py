@@ -9,6 +9,8 @@
 - :mod:`~exactcap.arithmetic.surds`: towers of square roots (disc fingers), exact.
 - :mod:`~exactcap.arithmetic.bounded_floats`: float64 numbers with a proven error bound
   (the disc-finger float twin).
+- :mod:`~exactcap.arithmetic.float_filter`: whole numpy arrays of such floats, to skip
+  exact work whose outcome is certain.
 
 Imports nothing of exactcap but :mod:`exactcap.errors`.
 """

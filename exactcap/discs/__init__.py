@@ -4,6 +4,10 @@
   exact square-root arithmetic, or in any context with the same interface.
 - :mod:`~exactcap.discs.grasps`: grasps of types 1 to 6 on it and their intervals
   (``analyse_disc``).
+- :mod:`~exactcap.discs.boxes`, :mod:`~exactcap.discs.candidates`,
+  :mod:`~exactcap.discs.dstar_filter`: certified float filters that skip the exact tests
+  certain to fail (crossings and distances of the grown boundary, feature pairs, IV-B
+  candidates); they decide nothing else.
 
 Beside :mod:`exactcap.grasps`, not above it: nothing here uses the point-finger engine.
 """
