@@ -248,10 +248,7 @@ class Surd(SignOrdered):
         right = self._coerce(other)
         if right is None:
             return NotImplemented
-        terms = dict(self.terms)
-        for monomial, coefficient in right.terms.items():
-            _accumulate(terms, monomial, coefficient)
-        return Surd(self.tower, terms)
+        return Surd(self.tower, _sum(self.terms, right.terms, 1))
 
     __radd__ = __add__
 
@@ -262,10 +259,7 @@ class Surd(SignOrdered):
         right = self._coerce(other)
         if right is None:
             return NotImplemented
-        terms = dict(self.terms)
-        for monomial, coefficient in right.terms.items():
-            _accumulate(terms, monomial, -coefficient)
-        return Surd(self.tower, terms)
+        return Surd(self.tower, _sum(self.terms, right.terms, -1))
 
     def __rsub__(self, other: object) -> Surd:
         left = self._coerce(other)
@@ -283,14 +277,7 @@ class Surd(SignOrdered):
         if len(right.terms) == 1 and () in right.terms:
             factor = right.terms[()]
             return Surd(self.tower, {m: c * factor for m, c in left.terms.items()})
-        tower = self.tower
-        terms: Terms = {}
-        for m1, c1 in left.terms.items():
-            for m2, c2 in right.terms.items():
-                scale = c1 * c2
-                for monomial, coefficient in _monomial_product(tower, m1, m2):
-                    _accumulate(terms, monomial, scale if coefficient == 1 else coefficient * scale)
-        return Surd(tower, terms)
+        return Surd(self.tower, _product(self.tower, left.terms, right.terms))
 
     __rmul__ = __mul__
 
@@ -435,6 +422,25 @@ def _fraction(value: Coefficient) -> Fraction:
 
 def _rational_terms(value: int | Fraction) -> Terms:
     return {(): mpq(value.numerator, value.denominator)} if value else {}
+
+
+def _sum(left: Terms, right: Terms, sign: int) -> Terms:
+    """``left + sign * right`` (``sign`` is 1 or -1)."""
+    terms = dict(left)
+    for monomial, coefficient in right.items():
+        _accumulate(terms, monomial, coefficient if sign > 0 else -coefficient)
+    return terms
+
+
+def _product(tower: SqrtTower, left: Terms, right: Terms) -> Terms:
+    """``left * right``, term by term, with reduced monomial products."""
+    terms: Terms = {}
+    for m1, c1 in left.items():
+        for m2, c2 in right.items():
+            scale = c1 * c2
+            for monomial, coefficient in _monomial_product(tower, m1, m2):
+                _accumulate(terms, monomial, scale if coefficient == 1 else coefficient * scale)
+    return terms
 
 
 def _accumulate(terms: Terms, monomial: Monomial, coefficient: Coefficient) -> None:
