@@ -89,6 +89,7 @@ class DiscGrasp:
     ``first`` is a corner index of the grown boundary; ``second`` a corner index (type 1)
     or a piece index (type 2). ``fingers`` are the finger centres. ``interval`` is None for
     stretching grasps and when an arc meets a corner finger (IV-B does not cover it).
+    ``interval_failure`` says why a covered grasp has none: only a float run's rounding.
     """
 
     type: int
@@ -99,6 +100,7 @@ class DiscGrasp:
     distance2: Surd
     interval: DiscInterval | None
     covered: bool
+    interval_failure: str | None = None
 
 
 Feature = tuple[Literal["corner", "piece"], int]
@@ -494,17 +496,25 @@ class _Found:
     scope: tuple[object, ...]  # the candidate's decision scope, kept for its interval's signs
 
     def grasp(self, tower: SqrtTower, keep: list[bool] | None) -> DiscGrasp:
-        """The grasp, its interval the least of the candidates ``keep`` marks (all if None)."""
-        interval = None
+        """The grasp, its interval the least of the candidates ``keep`` marks (all if None).
+
+        In a float context, an interval whose rounding breaks ``D* > |mn|`` is left out and
+        the failure recorded on the grasp; exactly, it is an :class:`InvariantError`."""
+        interval, failure = None, None
         if self.covered:
             candidates = self.candidates
             if keep is not None:
                 candidates = [c for c, kept in zip(candidates, keep, strict=True) if kept]
             with tower.scope(*self.scope):
-                interval = _interval(self.lo2, candidates, tower)
+                try:
+                    interval = _interval(self.lo2, candidates, tower)
+                except InvariantError as error:
+                    if isinstance(tower, SqrtTower):
+                        raise  # exactly, D* > |mn| always holds: a bug
+                    failure = str(error)  # the float twin's own rounding: its finding
         return DiscGrasp(
             self.type, self.kind, self.first, self.second, self.fingers, self.lo2, interval,  # type: ignore[arg-type]
-            self.covered,
+            self.covered, failure,
         )  # fmt: skip
 
 

@@ -498,7 +498,12 @@ def _distance2_below(
 
 # -- the outer loop ------------------------------------------------------------------------------
 def _same_point(a: SurdPoint, b: SurdPoint) -> bool:
-    return (a[0] - b[0]).sign() == 0 and (a[1] - b[1]).sign() == 0
+    """Whether two points coincide: one sign, of their squared distance. Testing x and then
+    y would make two points on a vertical line an exact zero in x, which a float run cannot
+    certify although the points are far apart (issue 19); the distance does not depend on
+    the axes."""
+    dx, dy = a[0] - b[0], a[1] - b[1]
+    return _sign(dx * dx + dy * dy) == 0
 
 
 def _outer_loop(

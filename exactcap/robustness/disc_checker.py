@@ -206,7 +206,11 @@ def _items(analysis: DiscAnalysis) -> dict[tuple[object, ...], Item]:
             boundary.corner_key(boundary.corners[i]) if kind == "corner" else boundary.piece_key(i)
             for kind, i in other.features
         )
-        scope = ("type 5", *features) if other.type == 5 else ("pieces", *features)
+        if other.type == 5:
+            scope = ("type 5", *features)
+        else:  # the search names a piece pair in boundary order (an arc may follow its edge)
+            ordered = sorted(i for _, i in other.features)
+            scope = ("pieces", *(boundary.piece_key(i) for i in ordered))
         found[(other.type, "squeezing", frozenset(features))] = (other, scope)
     return found
 
@@ -316,9 +320,14 @@ def _judge(
     exact_covered = getattr(exact_grasp, "interval", None) is not None
     twin_covered = getattr(twin_grasp, "interval", None) is not None
     if exact_covered != twin_covered:
+        aborted = getattr(twin_grasp, "interval_failure", None)
+        reason = (
+            f"the float twin's interval failed ({aborted})"
+            if aborted
+            else "the interval is proven on one side only"
+        )
         return DiscGraspCheck(type_, kind, description, "wrong", True, True, finger_error,
-                              None, None, "the interval is proven on one side only",
-                              flips.get(scope))  # fmt: skip
+                              None, None, reason, flips.get(scope))  # fmt: skip
     if shaky_boundary or scope in uncertified:
         place = "the grown boundary" if shaky_boundary else "its own candidate test"
         reason = f"a decision of {place} is within its bound"

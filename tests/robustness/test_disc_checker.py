@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 from exactcap import Polygon
 from exactcap.arithmetic.bounded_floats import BoundedFloat, FloatContext
+from exactcap.arithmetic.surds import SqrtTower
 from exactcap.cli import main
 from exactcap.discs.grasps import analyse_disc
 from exactcap.inputs.polygon_files import load_polygon
@@ -169,3 +170,61 @@ def test_report_order_does_not_depend_on_the_hash_seed() -> None:
         assert done.returncode in (0, 1), done.stderr
         outputs.add(done.stdout)
     assert len(outputs) == 1
+
+
+# A 12-vertex random star (benchmarks.polygons, seed 1) with vertex 2 moved to vertex 1's x:
+# edge 1 is vertical, so the offset points along it share their x exactly.
+VERTICAL_EDGE = [
+    [880354, 96022], [275737, 344553], [275737, 566821], [-268950, 797408],
+    [-156567, 221515], [-570364, 69442], [-234403, -91365], [-572081, -546488],
+    [-351609, -892167], [113769, -248101], [363160, -546378], [534280, -41677],
+]  # fmt: skip
+
+
+def test_a_vertical_edge_does_not_make_a_generic_polygon_fragile() -> None:
+    """Point coincidence on the grown boundary is one sign, of the squared distance: comparing
+    x first made equal x's an exact zero the twin could not certify (every grasp of this
+    polygon came out fragile, exit 1). Rotated a quarter turn the edge is horizontal; both
+    certify, with the same grasps."""
+    upright = check_disc(Polygon(VERTICAL_EDGE), Fraction(1, 10))
+    turned = check_disc(Polygon([[-y, x] for x, y in VERTICAL_EDGE]), Fraction(1, 10))
+    assert upright.exit_code == 0 and turned.exit_code == 0
+    assert upright.uncertified == 0 and turned.uncertified == 0
+    assert len(upright.grasps) == len(turned.grasps) > 20
+
+
+@pytest.mark.parametrize(
+    "name", ["section-v/polygon-b.json", "glyphs/glyph-S.json", "notched-rectangle.json"]
+)
+def test_every_equilibrium_is_judged_by_the_signs_of_its_own_tests(name: str) -> None:
+    """The checker reads each grasp's decisions by the scope its search named. A type-4 pair
+    whose arc comes after its edge in boundary order was looked up under the reversed pair,
+    found no decision, and so could be called certified (and name no flipped predicate)
+    whatever its tests took: 9 of 88 equilibria on polygon (b), 22 of 56 on the S."""
+    from exactcap.robustness.disc_checker import _items, run_disc_twin
+
+    runs = run_disc_twin(load_polygon(EXAMPLES / name), Fraction(1, 10))
+    taken = {d.scope for d in runs.exact_decisions}
+    items = _items(runs.exact)
+    assert items and all(scope in taken for _, scope in items.values())
+
+
+def test_a_float_interval_that_breaks_d_star_above_lo_fails_that_grasp_only() -> None:
+    """Exactly, D* > |mn| is an invariant; a float run may round it away. That is the twin's
+    finding for the one grasp, recorded on it, not an abort of the whole run."""
+    from exactcap.discs.grasps import _Found
+    from exactcap.errors import InvariantError
+
+    def found(context: FloatContext | SqrtTower) -> _Found:
+        origin = (context(0), context(0))
+        far = (context(0), context(2))
+        return _Found(1, "squeezing", 0, 1, (origin, far), context(4), True,
+                      [(("ray", origin, far, (1, 0)), "end of a piece")], ("type 1",))  # fmt: skip
+
+    context = FloatContext()
+    grasp = found(context).grasp(context, None)  # type: ignore[arg-type]
+    assert grasp.interval is None and grasp.covered
+    assert grasp.interval_failure is not None and "D* <= |mn|" in grasp.interval_failure
+    tower = SqrtTower()
+    with pytest.raises(InvariantError, match="D"):
+        found(tower).grasp(tower, None)
