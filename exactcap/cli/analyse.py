@@ -59,6 +59,12 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "r > 0 analyses the grasps of the grown boundary",
     )
     analyse_parser.add_argument(
+        "--full-exact",
+        action="store_true",
+        help="disc fingers, text: print every exact value whole (by default one longer than "
+        "60 characters is shown as its correctly rounded float, ~x; --json always has it)",
+    )
+    analyse_parser.add_argument(
         "--global",
         dest="global_openings",
         action="store_true",
@@ -150,7 +156,7 @@ def _run_disc(
     if arguments.json:
         sys.stdout.write(dumps(disc_document(analysis)))
     else:
-        sys.stdout.write(render_disc_report(analysis))
+        sys.stdout.write(render_disc_report(analysis, full_exact=arguments.full_exact))
     return EXIT_OK
 
 

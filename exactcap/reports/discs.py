@@ -24,8 +24,32 @@ NOT_COVERED = (
 )
 
 
-def _point(point: SurdPoint) -> str:
-    return f"({point[0]}, {point[1]})"
+#: Exact expressions longer than this are shown in text as their rounded float, ``~x``.
+SHORT_EXACT = 60
+
+
+def _short(value: Surd, full: bool) -> str | None:
+    """The exact expression, if it is short (or ``full``), else None."""
+    text = str(value)
+    return text if full or len(text) <= SHORT_EXACT else None
+
+
+def _number(value: Surd, full: bool) -> str:
+    """The exact expression where short, else ``~`` and the correctly rounded float."""
+    exact = _short(value, full)
+    return exact if exact is not None else f"~{_approx(value)}"
+
+
+def _point(point: SurdPoint, full: bool = True) -> str:
+    return f"({_number(point[0], full)}, {_number(point[1], full)})"
+
+
+def _equals(name: str, value: Surd, full: bool) -> str:
+    """``name = exact ~ float``, or ``name ~ float`` when the exact form is long."""
+    exact = _short(value, full)
+    if exact is None:
+        return f"{name} ~ {_approx(value)}"
+    return f"{name} = {exact} ~ {_approx(value)}"
 
 
 def _approx(value: Surd) -> str:
@@ -48,8 +72,11 @@ def _features(analysis: DiscAnalysis, grasp: DiscGrasp) -> list[str]:
     return [first, boundary.describe_piece(grasp.second)]
 
 
-def render_disc_report(analysis: DiscAnalysis) -> str:
-    """The human-readable report of :func:`exactcap.discs.grasps.analyse_disc`."""
+def render_disc_report(analysis: DiscAnalysis, *, full_exact: bool = False) -> str:
+    """The human-readable report of :func:`exactcap.discs.grasps.analyse_disc`.
+
+    Exact values longer than :data:`SHORT_EXACT` characters are shown as their correctly
+    rounded float (``~x``) unless ``full_exact``; the JSON document always has them whole."""
     boundary = analysis.boundary
     polygon = boundary.polygon
     reflex = [c for c in boundary.corners if c.reflex]
@@ -61,14 +88,15 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     ]
     for corner in reflex:
         lines.append(
-            f"  corner {corner.index}: {boundary.describe_corner(corner)} at {_point(corner.point)}"
+            f"  corner {corner.index}: {boundary.describe_corner(corner)} "
+            f"at {_point(corner.point, full_exact)}"
         )
     lines.append("")
     if not analysis.grasps:
         lines.append("No type-1 or type-2 grasp.")
     total = len(analysis.grasps) + len(analysis.others)
     with task("laying out the report (disc grasps)", total) as advance:
-        _grasp_lines(analysis, lines, advance)
+        _grasp_lines(analysis, lines, advance, full_exact)
     squeezing = [g for g in analysis.grasps if g.kind == "squeezing"]
     lines.append("")
     lines.append(
@@ -81,27 +109,31 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _grasp_lines(analysis: DiscAnalysis, lines: list[str], advance: Callable[[int], None]) -> None:
+def _grasp_lines(
+    analysis: DiscAnalysis, lines: list[str], advance: Callable[[int], None], full: bool
+) -> None:
     """The report's lines for each grasp and each other equilibrium, appended to ``lines``."""
     boundary = analysis.boundary
     for number, grasp in enumerate(analysis.grasps, start=1):
         advance(1)
         first, second = _features(analysis, grasp)
         lines.append(f"#{number} type {grasp.type} {grasp.kind}, immobilizing: {first}; {second}")
-        lines.append(f"   fingers {_point(grasp.fingers[0])} and {_point(grasp.fingers[1])}")
+        lines.append(
+            f"   fingers {_point(grasp.fingers[0], full)} and {_point(grasp.fingers[1], full)}"
+        )
         distance = boundary.tower.sqrt(grasp.distance2)
         if grasp.interval is not None:
             interval = grasp.interval
-            lines.append(f"   lo = {interval.lo} ~ {_approx(interval.lo)}")
+            lines.append(f"   {_equals('lo', interval.lo, full)}")
             lines.append(
-                f"   hi = {interval.hi} ~ {_approx(interval.hi)} (D* at the {interval.attained_by})"
+                f"   {_equals('hi', interval.hi, full)} (D* at the {interval.attained_by})"
             )
             lines.append(f"   width ~ {_approx(interval.width)}")
         elif grasp.kind == "squeezing":
-            lines.append(f"   lo = {distance} ~ {_approx(distance)}")
+            lines.append(f"   {_equals('lo', distance, full)}")
             lines.append(f"   hi: {NOT_COVERED}")
         else:
-            lines.append(f"   d = {distance} ~ {_approx(distance)}")
+            lines.append(f"   {_equals('d', distance, full)}")
     if analysis.others:
         lines.append("")
         lines.append("Other squeezing equilibria (not immobilizing):")
@@ -110,10 +142,10 @@ def _grasp_lines(analysis: DiscAnalysis, lines: list[str], advance: Callable[[in
         first, second = (_feature(analysis, f) for f in other.features)
         distance = boundary.tower.sqrt(other.distance2)
         if other.family is not None:
-            where = " | ".join(f"{_point(a)}-{_point(b)}" for a, b in other.family)
+            where = " | ".join(f"{_point(a, full)}-{_point(b, full)}" for a, b in other.family)
         else:
             assert other.fingers is not None
-            where = f"{_point(other.fingers[0])}, {_point(other.fingers[1])}"
+            where = f"{_point(other.fingers[0], full)}, {_point(other.fingers[1], full)}"
         lines.append(f"  type {other.type}: {first}; {second}: {where}; d ~ {_approx(distance)}")
 
 

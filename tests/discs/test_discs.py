@@ -410,3 +410,28 @@ def test_certified_float_answers_are_right(vertices: list, radius: Fraction) -> 
                     assert error[1] < 1e-12
     if report.exit_code == 0:
         assert all(g.verdict == "certified" for g in report.grasps)
+
+
+def test_text_shows_long_exact_values_as_rounded_floats(capsys: pytest.CaptureFixture[str]) -> None:
+    """A random 10-vertex star at r = 10^4: exact corners, fingers and intervals run to
+    thousands of characters. Text shows a value's exact form only when it is at most 60
+    characters, else ``~`` and its correctly rounded float; --full-exact prints them whole,
+    and JSON always has them."""
+    from benchmarks.polygons import random_star_polygon
+    from exactcap.reports.discs import SHORT_EXACT, render_disc_report
+
+    analysis = analyse_disc(Polygon(random_star_polygon(10, seed=1)), 10000)
+    short, full = render_disc_report(analysis), render_disc_report(analysis, full_exact=True)
+    assert max(map(len, full.splitlines())) > 3000
+    assert max(map(len, short.splitlines())) < 300
+    for corner in (c for c in analysis.boundary.corners if c.reflex):
+        for value in corner.point:
+            exact = str(value)
+            shown = exact if len(exact) <= SHORT_EXACT else f"~{float(value):.10g}"
+            assert shown in short and exact in full
+    grasp = analysis.grasps[0]
+    assert grasp.interval is not None
+    hi = grasp.interval.hi
+    assert f"hi ~ {float(hi):.10g}" in short and f"hi = {hi} ~ {float(hi):.10g}" in full
+    document = disc_document(analysis)
+    assert document["grasps"][0]["interval"]["hi"]["exact"] == str(hi)
