@@ -30,6 +30,7 @@ from numpy.typing import NDArray
 
 from exactcap.arithmetic.float_filter import Enclosed, possibly_positive, possibly_zero
 from exactcap.discs.grown import GrownBoundary, GrownCorner, GrownPiece
+from exactcap.discs.predicates import cone
 
 __all__ = ["FeatureFloats", "arc_corner_pairs", "piece_pairs", "type1_pairs", "type2_pairs"]
 
@@ -99,7 +100,7 @@ class FeatureFloats:
         """The arrays of ``boundary`` (any exact tower)."""
         pieces = boundary.pieces
         corners = [c for c in boundary.corners if c.reflex]
-        cones = [_cone(boundary, c) for c in corners]
+        cones = [cone(boundary, c) for c in corners]
         zero = (0, 0)
         centres = [p.centre if p.centre is not None else zero for p in pieces]
         return cls(
@@ -123,13 +124,6 @@ def _from_centre(piece: GrownPiece, point: tuple[Any, Any]) -> tuple[Any, Any]:
     if piece.centre is None:
         return (0, 0)
     return (point[0] - piece.centre[0], point[1] - piece.centre[1])
-
-
-def _cone(boundary: GrownBoundary, corner: GrownCorner) -> tuple[Any, Any]:
-    # As exactcap.discs.grasps: the outgoing normal first, counter-clockwise.
-    pieces = boundary.pieces
-    incoming, outgoing = pieces[corner.index - 1], pieces[corner.index]
-    return outgoing.inward_normal_at(corner.point), incoming.inward_normal_at(corner.point)
 
 
 def _inside(first: _Vectors, second: _Vectors, w: _Vectors) -> Mask:

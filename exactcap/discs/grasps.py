@@ -20,37 +20,30 @@ same ``D*`` formula with the grown pieces' far ends as ``m1, m2, n1, n2`` (and t
 edge's line for type 2). When a piece at a corner finger is an arc the paper's argument does
 not apply as written, and the grasp is reported with ``interval = None`` (not covered):
 exactcap never reports an interval it has not proven safe. Types 3-6 (not immobilizing) are
-enumerated too (squeezing only),
-as :class:`DiscEquilibrium`: offset edges facing each other (3), an arc and an offset edge
-(4), an arc and a corner (5), two arcs (6); an arc's finger sits on the line through its
-centre, the polygon's convex vertex, which is the contact.
+enumerated too, squeezing only, by :mod:`exactcap.discs.equilibria`; the cone and side tests
+are :mod:`exactcap.discs.predicates`.
 
 Complexity: O(c^2 + c p) candidate pairs for c reflex corners and p pieces, each a constant
-number of exact surd signs (mostly decided by the interval filter).
+number of exact surd signs (mostly decided by the interval filter); with a boundary built
+with ``prefilter`` only the pairs :mod:`exactcap.discs.candidates` keeps are tested.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
-from collections.abc import Iterator
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Literal
 
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
-from exactcap.discs.candidates import (
-    FeatureFloats,
-    arc_corner_pairs,
-    piece_pairs,
-    type1_pairs,
-    type2_pairs,
-)
+from exactcap.discs.candidates import FeatureFloats, type1_pairs, type2_pairs
 from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least_each
+from exactcap.discs.equilibria import DiscEquilibrium, distance2, other_equilibria, stepping
 from exactcap.discs.grown import GrownBoundary, GrownCorner, grow
+from exactcap.discs.predicates import Direction, cone, cross, dot, sign, strictly_inside, type1_kind
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Polygon
-from exactcap.progress import task
 
 __all__ = [
     "DiscAnalysis",
@@ -61,9 +54,6 @@ __all__ = [
     "analyse_grown",
     "select_grasps",
 ]
-
-Coordinate = Surd | Fraction
-Direction = tuple[Coordinate, Coordinate]
 
 
 @dataclass(frozen=True)
@@ -101,27 +91,6 @@ class DiscGrasp:
     interval: DiscInterval | None
     covered: bool
     interval_failure: str | None = None
-
-
-Feature = tuple[Literal["corner", "piece"], int]
-Segment = tuple[SurdPoint, SurdPoint]
-
-
-@dataclass(frozen=True)
-class DiscEquilibrium:
-    """A squeezing equilibrium of disc fingers that does not immobilize (types 3-6).
-
-    ``features`` name grown-boundary corners or pieces: type 3 two offset edges (``family``
-    holds the overlapping parts the fingers can slide along, ``fingers`` is None), type 4
-    an arc and an offset edge, type 5 an arc and a corner, type 6 two arcs (the convex
-    vertices of the arcs are the contacts; the finger centres sit on the line through them).
-    """
-
-    type: int
-    features: tuple[Feature, Feature]
-    fingers: tuple[SurdPoint, SurdPoint] | None
-    family: tuple[Segment, Segment] | None
-    distance2: Surd
 
 
 @dataclass(frozen=True)
@@ -188,18 +157,18 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
         corner_pairs = type1_pairs(floats, include_stretching)
     else:
         corner_pairs = [(i, j) for i in range(len(corners)) for j in range(i + 1, len(corners))]
-    for i, j in _stepping("disc grasps: corner pairs", corner_pairs):
+    for i, j in stepping("disc grasps: corner pairs", corner_pairs):
         m, n = corners[i], corners[j]
         scope = ("type 1", boundary.corner_key(m), boundary.corner_key(n))
         with tower.scope(*scope):
-            kind = _type1_kind(boundary, m, n)
+            kind = type1_kind(boundary, m, n)
             if kind == "squeezing" or (kind == "stretching" and include_stretching):
                 found.append(_type1(boundary, m, n, kind, scope))
     if floats is not None:
         edge_pairs = type2_pairs(floats)
     else:
         edge_pairs = [(i, k) for i in range(len(corners)) for k in range(count)]
-    for i, index in _stepping("disc grasps: corner-edge pairs", edge_pairs):
+    for i, index in stepping("disc grasps: corner-edge pairs", edge_pairs):
         m = corners[i]
         if boundary.pieces[index].kind != "edge" or index in (m.index, (m.index - 1) % count):
             continue
@@ -213,95 +182,7 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
     with tower.scope("ranking"):
         covered = _widest_first(covered, boundary.prefilter)
     rest = [g for g in grasps if g.interval is None]
-    return DiscAnalysis(boundary, tuple(covered + rest), tuple(_other_equilibria(boundary, floats)))
-
-
-def _other_equilibria(
-    boundary: GrownBoundary, floats: FeatureFloats | None
-) -> list[DiscEquilibrium]:
-    """Squeezing types 3-6, in boundary order. O(p^2 + c p) exact tests, or only those of the
-    pairs ``floats`` cannot rule out."""
-    pieces = boundary.pieces
-    count = len(pieces)
-    corners = [c for c in boundary.corners if c.reflex]
-    found: list[DiscEquilibrium] = []
-    tower = boundary.tower
-    if floats is not None:
-        pairs = piece_pairs(floats)
-    else:
-        pairs = [(i, j) for i in range(count) for j in range(i + 1, count)]
-    for i, j in _stepping("disc equilibria: piece pairs", pairs):
-        kinds = (pieces[i].kind, pieces[j].kind)
-        with tower.scope("pieces", boundary.piece_key(i), boundary.piece_key(j)):
-            if kinds == ("edge", "edge"):
-                pair = _parallel_edges(boundary, i, j)
-            elif kinds == ("arc", "arc"):
-                pair = _arc_arc(boundary, i, j)
-            else:
-                arc, edge = (i, j) if kinds[0] == "arc" else (j, i)
-                pair = _arc_edge(boundary, arc, edge)
-        if pair is not None:
-            found.append(pair)
-    if floats is not None:
-        arc_corners = arc_corner_pairs(floats)
-    else:
-        arc_corners = [(a, k) for a in range(count) for k in range(len(corners))]
-    for arc, k in _stepping("disc equilibria: arc-corner pairs", arc_corners):
-        corner = corners[k]
-        if pieces[arc].kind != "arc" or corner.index in (arc, (arc + 1) % count):
-            continue
-        with tower.scope("type 5", boundary.piece_key(arc), boundary.corner_key(corner)):
-            pair = _arc_corner(boundary, arc, corner)
-        if pair is not None:
-            found.append(pair)
-    return found
-
-
-def _stepping(label: str, pairs: list[tuple[int, int]]) -> Iterator[tuple[int, int]]:
-    """``pairs``, one progress step each (:mod:`exactcap.progress`)."""
-    with task(label, len(pairs)) as advance:
-        for pair in pairs:
-            yield pair
-            advance(1)
-
-
-# -- predicates -------------------------------------------------------------------------------
-def _sign(value: Coordinate | int) -> int:
-    if isinstance(value, (int, Fraction)):
-        return (value > 0) - (value < 0)
-    return value.sign()
-
-
-def _cross(u: Direction, v: Direction) -> Coordinate:
-    return u[0] * v[1] - u[1] * v[0]
-
-
-def _dot(u: Direction, v: Direction) -> Coordinate:
-    return u[0] * v[0] + u[1] * v[1]
-
-
-def _cone(boundary: GrownBoundary, corner: GrownCorner) -> tuple[Direction, Direction]:
-    """The cone at a reflex corner, counter-clockwise from its first to its second normal."""
-    pieces = boundary.pieces
-    incoming, outgoing = pieces[corner.index - 1], pieces[corner.index]
-    # A reflex corner turns clockwise, so the outgoing normal comes first counter-clockwise.
-    return outgoing.inward_normal_at(corner.point), incoming.inward_normal_at(corner.point)
-
-
-def _strictly_inside(cone: tuple[Direction, Direction], w: Direction) -> bool:
-    a, b = cone
-    return _sign(_cross(a, w)) > 0 and _sign(_cross(w, b)) > 0
-
-
-def _type1_kind(boundary: GrownBoundary, m: GrownCorner, n: GrownCorner) -> str | None:
-    mn = (n.point[0] - m.point[0], n.point[1] - m.point[1])
-    nm = (-mn[0], -mn[1])
-    cone_m, cone_n = _cone(boundary, m), _cone(boundary, n)
-    if _strictly_inside(cone_m, mn) and _strictly_inside(cone_n, nm):
-        return "squeezing"
-    if _strictly_inside(cone_m, nm) and _strictly_inside(cone_n, mn):
-        return "stretching"
-    return None
+    return DiscAnalysis(boundary, tuple(covered + rest), tuple(other_equilibria(boundary, floats)))
 
 
 def _type2_foot(boundary: GrownBoundary, m: GrownCorner, index: int) -> SurdPoint | None:
@@ -310,157 +191,31 @@ def _type2_foot(boundary: GrownBoundary, m: GrownCorner, index: int) -> SurdPoin
     d = piece.direction
     a = piece.start
     am = (m.point[0] - a[0], m.point[1] - a[1])
-    if _sign(_cross(d, am)) <= 0:  # m must be on the inner side
+    if sign(cross(d, am)) <= 0:  # m must be on the inner side
         return None
-    t = _dot(am, d)
-    extent = _dot((piece.end[0] - a[0], piece.end[1] - a[1]), d)
-    if _sign(t) <= 0 or _sign(t - extent) >= 0:
+    t = dot(am, d)
+    extent = dot((piece.end[0] - a[0], piece.end[1] - a[1]), d)
+    if sign(t) <= 0 or sign(t - extent) >= 0:
         return None
     outward = (d[1], -d[0])  # from m towards the foot
-    if not _strictly_inside(_cone(boundary, m), outward):
+    if not strictly_inside(cone(boundary, m), outward):
         return None
     length2 = d[0] * d[0] + d[1] * d[1]
     return (a[0] + t * d[0] / length2, a[1] + t * d[1] / length2)
 
 
-def _strictly_within_arc(boundary: GrownBoundary, index: int, w: Direction) -> bool:
-    """Whether direction ``w`` from the arc's centre points strictly inside the arc."""
-    arc = boundary.pieces[index]
-    assert arc.centre is not None
-    cx, cy = arc.centre
-    first = (arc.start[0] - cx, arc.start[1] - cy)
-    last = (arc.end[0] - cx, arc.end[1] - cy)
-    return _sign(_cross(first, w)) > 0 and _sign(_cross(w, last)) > 0
-
-
-def _unit_step(tower: SqrtTower, w: Direction, r: Fraction) -> SurdPoint:
-    """``r * w / |w|``, exactly."""
-    scale: Surd = tower(r) / tower.sqrt(w[0] * w[0] + w[1] * w[1])
-    return (scale * w[0], scale * w[1])
-
-
-def _parallel_edges(boundary: GrownBoundary, i: int, j: int) -> DiscEquilibrium | None:
-    p, q = boundary.pieces[i], boundary.pieces[j]
-    assert p.direction is not None and q.direction is not None
-    d = p.direction
-    if _sign(_cross(d, q.direction)) != 0 or _sign(_dot(d, q.direction)) >= 0:
-        return None
-    gap = (q.start[0] - p.start[0], q.start[1] - p.start[1])
-    if _sign(_cross(d, gap)) <= 0:  # q must lie on p's inner side, facing it
-        return None
-    p0, p1 = _dot(p.start, d), _dot(p.end, d)
-    q0, q1 = _dot(q.end, d), _dot(q.start, d)
-    low = p0 if p0 >= q0 else q0
-    high = p1 if p1 <= q1 else q1
-    if _sign(high - low) <= 0:
-        return None
-    length2 = d[0] * d[0] + d[1] * d[1]
-
-    def at(piece_start: SurdPoint, origin: Coordinate, value: Coordinate) -> SurdPoint:
-        t = (value - origin) / length2
-        return (piece_start[0] + t * d[0], piece_start[1] + t * d[1])
-
-    family = (
-        (at(p.start, p0, low), at(p.start, p0, high)),
-        (at(q.end, q0, high), at(q.end, q0, low)),
-    )
-    cross = _cross(d, gap)
-    return DiscEquilibrium(3, (("piece", i), ("piece", j)), None, family, cross * cross / length2)  # type: ignore[arg-type]
-
-
-def _arc_edge(boundary: GrownBoundary, arc: int, edge: int) -> DiscEquilibrium | None:
-    a, e = boundary.pieces[arc], boundary.pieces[edge]
-    assert a.centre is not None and e.direction is not None
-    n = len(boundary.polygon.ring)
-    if e.source in (a.source, (a.source - 1) % n):
-        return None  # the vertex's own edges: their normals bound the arc, never inside it
-    d = e.direction
-    offset = (a.centre[0] - e.start[0], a.centre[1] - e.start[1])
-    if _sign(_cross(d, offset)) <= 0:  # the centre must be on the edge's inner side
-        return None
-    t = _dot(offset, d)
-    if _sign(t) <= 0 or _sign(t - _dot((e.end[0] - e.start[0], e.end[1] - e.start[1]), d)) >= 0:
-        return None
-    inward = (-d[1], d[0])
-    if not _strictly_within_arc(boundary, arc, inward):
-        return None
-    length2 = d[0] * d[0] + d[1] * d[1]
-    foot = (e.start[0] + t * d[0] / length2, e.start[1] + t * d[1] / length2)
-    step = _unit_step(boundary.tower, inward, boundary.radius_value)
-    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
-    return DiscEquilibrium(
-        4,
-        (("piece", arc), ("piece", edge)),
-        (finger, foot),
-        None,
-        _plus_radius2(boundary, _distance2(a.centre, foot)),
-    )
-
-
-def _arc_corner(boundary: GrownBoundary, arc: int, corner: GrownCorner) -> DiscEquilibrium | None:
-    a = boundary.pieces[arc]
-    assert a.centre is not None
-    w = (a.centre[0] - corner.point[0], a.centre[1] - corner.point[1])
-    if not _strictly_within_arc(boundary, arc, w) or not _strictly_inside(
-        _cone(boundary, corner), w
-    ):
-        return None
-    step = _unit_step(boundary.tower, w, boundary.radius_value)
-    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
-    return DiscEquilibrium(
-        5, (("piece", arc), ("corner", corner.index)), (finger, corner.point), None,
-        _plus_radius2(boundary, _distance2(a.centre, corner.point)),
-    )  # fmt: skip
-
-
-def _arc_arc(boundary: GrownBoundary, i: int, j: int) -> DiscEquilibrium | None:
-    p, q = boundary.pieces[i], boundary.pieces[j]
-    assert p.centre is not None and q.centre is not None
-    if p.centre == q.centre:
-        return None  # two pieces of one vertex's arc
-    w = (p.centre[0] - q.centre[0], p.centre[1] - q.centre[1])
-    if not _strictly_within_arc(boundary, i, w) or not _strictly_within_arc(
-        boundary, j, (-w[0], -w[1])
-    ):
-        return None
-    step = _unit_step(boundary.tower, w, boundary.radius_value)
-    first = (step[0] + p.centre[0], step[1] + p.centre[1])
-    second = (q.centre[0] - step[0], q.centre[1] - step[1])
-    return DiscEquilibrium(
-        6,
-        (("piece", i), ("piece", j)),
-        (first, second),
-        None,
-        _plus_radius2(boundary, _distance2(p.centre, q.centre), 2),
-    )
-
-
 # -- constructions ----------------------------------------------------------------------------
-def _plus_radius2(boundary: GrownBoundary, centre2: Coordinate, arcs: int = 1) -> Surd:
-    """``(sqrt(centre2) + arcs * r)^2``: an arc's finger sits ``r`` beyond its centre, on
-    the line of the grasp, so the fingers' distance is the centres' (or centre to the other
-    finger's) plus ``r`` per arc. Cheaper than squaring the finger coordinates."""
-    tower = boundary.tower
-    extra = tower(boundary.radius_value) * arcs
-    return (tower.sqrt(centre2) + extra) ** 2
-
-
-def _distance2(p: Direction, q: Direction) -> Surd:
-    dx, dy = p[0] - q[0], p[1] - q[1]
-    return dx * dx + dy * dy  # type: ignore[return-value]
-
-
 def _ray_distance2(point: SurdPoint, origin: SurdPoint, u: Direction) -> Surd:
     offset = (point[0] - origin[0], point[1] - origin[1])
-    if _sign(_dot(offset, u)) <= 0:
+    if sign(dot(offset, u)) <= 0:
         return offset[0] * offset[0] + offset[1] * offset[1]
-    cross = _cross(u, offset)
-    return cross * cross / _dot(u, u)  # type: ignore[return-value]
+    across = cross(u, offset)
+    return across * across / dot(u, u)  # type: ignore[return-value]
 
 
 def _line_distance2(point: SurdPoint, origin: SurdPoint, u: Direction) -> Surd:
-    cross = _cross(u, (point[0] - origin[0], point[1] - origin[1]))
-    return cross * cross / _dot(u, u)  # type: ignore[return-value]
+    across = cross(u, (point[0] - origin[0], point[1] - origin[1]))
+    return across * across / dot(u, u)  # type: ignore[return-value]
 
 
 def _straight_corner(boundary: GrownBoundary, corner: GrownCorner) -> bool:
@@ -529,7 +284,7 @@ def _grasps(found: list[_Found], tower: SqrtTower, doubles: PointDoubles | None)
 
 def _interval(lo2: Surd, candidates: list[tuple[Candidate, str]], tower: SqrtTower) -> DiscInterval:
     """``[|mn|, D*]`` with ``D*^2`` the least candidate, attained by the first least one."""
-    values = [(_candidate_distance2(c), label) for c, label in candidates]
+    values = [(_candidatedistance2(c), label) for c, label in candidates]
     hi2, attained = values[0]
     for value, label in values[1:]:
         hi2, kept = hi2.minimum(value)  # ties need no decision: both give the same D*
@@ -540,7 +295,7 @@ def _interval(lo2: Surd, candidates: list[tuple[Candidate, str]], tower: SqrtTow
     return DiscInterval(lo2, hi2, tower.sqrt(lo2), tower.sqrt(hi2), attained)
 
 
-def _candidate_distance2(candidate: Candidate) -> Surd:
+def _candidatedistance2(candidate: Candidate) -> Surd:
     kind, point, origin, u = candidate
     if kind == "ray":
         return _ray_distance2(point, origin, u)
@@ -550,7 +305,7 @@ def _candidate_distance2(candidate: Candidate) -> Surd:
 def _type1(
     boundary: GrownBoundary, m: GrownCorner, n: GrownCorner, kind: str, scope: tuple[object, ...]
 ) -> _Found:
-    lo2 = _distance2(m.point, n.point)
+    lo2 = distance2(m.point, n.point)
     covered = (
         kind == "squeezing" and _straight_corner(boundary, m) and _straight_corner(boundary, n)
     )
@@ -568,7 +323,7 @@ def _type1(
 def _type2(
     boundary: GrownBoundary, m: GrownCorner, index: int, foot: SurdPoint, scope: tuple[object, ...]
 ) -> _Found:
-    lo2 = _distance2(m.point, foot)
+    lo2 = distance2(m.point, foot)
     piece = boundary.pieces[index]
     assert piece.direction is not None
     covered = _straight_corner(boundary, m)

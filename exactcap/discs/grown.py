@@ -45,8 +45,10 @@ import numpy as np
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
 from exactcap.discs.boxes import EdgeBoxes, box_arrays, down_up, meeting_pairs, rounded_point
+from exactcap.discs.clearance import on_boundary
 from exactcap.errors import InputError, InvariantError, PolygonError
 from exactcap.geometry.polygon import Polygon
+from exactcap.progress import task
 
 __all__ = ["GrownBoundary", "GrownCorner", "GrownPiece", "build_grown_boundary", "grow"]
 
@@ -231,12 +233,14 @@ def build_grown_boundary(
     _split_at_intersections(raw, r, prefilter)
     boxes = EdgeBoxes(points, r) if prefilter else None
     kept = []
-    for index, item in enumerate(raw):
-        for sub in _sub_pieces(item):
-            inside = _interior_point(sub, r)
-            edges = boxes.near(inside) if boxes is not None else range(n)
-            if _on_boundary(inside, points, r, edges, _own_edges(sub, n)):
-                kept.append((index, sub))
+    with task("grown boundary: pieces kept", len(raw)) as advance:
+        for index, item in enumerate(raw):
+            advance(1)
+            for sub in _sub_pieces(item):
+                inside = _interior_point(sub, r)
+                edges = boxes.near(inside) if boxes is not None else range(n)
+                if on_boundary(inside, points, r, edges, _own_edges(sub, n)):
+                    kept.append((index, sub))
     loop = _outer_loop(kept, raw, points, r, prefilter)
     pieces, corners = _corners(loop, raw)
     return GrownBoundary(polygon, radius, tower, tuple(pieces), tuple(corners), r, prefilter)
@@ -283,17 +287,25 @@ def _box(piece: GrownPiece, r: Any) -> tuple[float, float, float, float]:
 def _split_at_intersections(raw: list[_Raw], r: Any, prefilter: bool) -> None:
     count = len(raw)
     meets = meeting_pairs(box_arrays([_box(item.piece, r) for item in raw])) if prefilter else None
-    for i in range(count):
-        if meets is None:
-            later: Iterable[int] = range(i + 1, count)
-        else:
-            later = (np.nonzero(meets[i, i + 1 :])[0] + (i + 1)).tolist()
-        for j in later:
-            if _tangent_neighbours(i, j, count, raw):
-                continue
-            on_i, on_j = _intersections(raw[i].piece, raw[j].piece, r)
-            raw[i].splits.extend(on_i)
-            raw[j].splits.extend(on_j)
+    with task("grown boundary: crossings", count) as advance:
+        for i in range(count):
+            advance(1)
+            _split_one(raw, i, r, meets)
+
+
+def _split_one(raw: list[_Raw], i: int, r: Any, meets: Any) -> None:
+    """Record the crossings of raw piece ``i`` with the later ones (those ``meets`` keeps)."""
+    count = len(raw)
+    if meets is None:
+        later: Iterable[int] = range(i + 1, count)
+    else:
+        later = (np.nonzero(meets[i, i + 1 :])[0] + (i + 1)).tolist()
+    for j in later:
+        if _tangent_neighbours(i, j, count, raw):
+            continue
+        on_i, on_j = _intersections(raw[i].piece, raw[j].piece, r)
+        raw[i].splits.extend(on_i)
+        raw[j].splits.extend(on_j)
 
 
 def _tangent_neighbours(i: int, j: int, count: int, raw: list[_Raw]) -> bool:
@@ -455,45 +467,6 @@ def _own_edges(piece: GrownPiece, n: int) -> tuple[int, ...]:
     if piece.kind == "edge":
         return (piece.source,)
     return ((piece.source - 1) % n, piece.source)
-
-
-def _on_boundary(
-    point: SurdPoint,
-    points: Sequence[tuple[Any, Any]],
-    r: Any,
-    edges: Iterable[int],
-    own: tuple[int, ...] = (),
-) -> bool:
-    """Whether ``point`` (on the raw curve, so at distance <= r) is at distance >= r from P.
-
-    Only ``edges`` are tested: all of them, or those a rigorous box test could not put
-    farther than ``r`` (:class:`~exactcap.discs.boxes.EdgeBoxes`). ``own`` edges are skipped
-    (see :func:`_own_edges`).
-    """
-    n = len(points)
-    r2 = r * r
-    for k in edges:
-        if k in own:
-            continue
-        if _distance2_below(point, points[k], points[(k + 1) % n], r2):
-            return False
-    return True
-
-
-def _distance2_below(
-    point: SurdPoint, a: tuple[Fraction, Fraction], b: tuple[Fraction, Fraction], r2: Fraction
-) -> bool:
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    px, py = point[0] - a[0], point[1] - a[1]
-    t = px * dx + py * dy
-    length2 = dx * dx + dy * dy
-    if t.sign() <= 0:
-        return (px * px + py * py - r2).sign() < 0
-    if (t - length2).sign() >= 0:
-        qx, qy = point[0] - b[0], point[1] - b[1]
-        return (qx * qx + qy * qy - r2).sign() < 0
-    cross = _cross(dx, dy, px, py)
-    return (cross * cross - r2 * length2).sign() < 0
 
 
 # -- the outer loop ------------------------------------------------------------------------------
