@@ -18,10 +18,12 @@ rational radius in exact square-root arithmetic::
 
 The package is layered; every import points down (a test reads them all)::
 
-    6  interfaces     cli/ (one module per subcommand), batch, interop, glyphs
-    5  output         reports/ (text and JSON, one module per subject), plotting/
+    8  interfaces     cli/ (one module per subcommand)
+    7  services       batch, interop, glyphs
+    6  output         reports/ (text and JSON, one module per subject), plotting/
+    5  certificates/  certify (point and whole-polygon claims); verify is stdlib-only
     4  on top         cages/ (whole-polygon openings)   robustness/ (float twins,
-                      checkers, fuzzing)   certificates/ (certify; verify is stdlib-only)
+                      checkers, fuzzing)
     3  subjects       grasps/ (point fingers)   discs/ (disc fingers)   inputs/ (files)
     2  geometry/      polygon model, predicates, constructions, float kernel
     1  arithmetic/    rationals, integer frame, radicals, surds, bounded floats;   files,

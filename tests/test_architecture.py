@@ -34,13 +34,13 @@ LAYERS = {
     "discs": 3,
     "cages": 4,
     "robustness": 4,
-    "certificates": 4,
-    "reports": 5,
-    "plotting": 5,
-    "batch": 6,
-    "interop": 6,
-    "glyphs": 6,
-    "cli": 7,
+    "certificates": 5,
+    "reports": 6,
+    "plotting": 6,
+    "batch": 7,
+    "interop": 7,
+    "glyphs": 7,
+    "cli": 8,
 }
 #: Thin re-exports kept for users; they import down, nothing imports them.
 FACADES = {"__init__", "analysis", "fuzz", "strategies", "verify"}

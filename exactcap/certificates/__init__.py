@@ -1,4 +1,4 @@
-"""Layer 4, certificates for safety reviews.
+"""Layer 5, certificates for safety reviews.
 
 - :mod:`~exactcap.certificates.certify`: claimed grasps checked exactly, with every witness.
 - :mod:`~exactcap.certificates.verify`: the independent verifier, ONE module that imports

@@ -1,4 +1,4 @@
-"""Layer 5, what exactcap writes: one module per subject, text and JSON side by side.
+"""Layer 6, what exactcap writes: one module per subject, text and JSON side by side.
 
 - :mod:`~exactcap.reports.formatting`: exact numbers, points, features, tables, ``dumps``.
 - :mod:`~exactcap.reports.grasps`: a point-finger analysis.
