@@ -37,6 +37,10 @@ finger matches the vertex within ``tol`` of it; otherwise the edge within ``tol`
 than one candidate, or none, fails the claim. A finger matched to an edge must further be
 within ``tol`` of the claimed grasp's exact finger point (the foot). Every match is recorded.
 
+With ``--global`` the certificate also records the free space and, per immobilizing squeezing
+point-finger claim, a cage witness of its capture opening ``d+``; a claim may ask
+``"capture": d`` (``d+ = d``) or ``"caged": c`` (``c < d+``): :mod:`exactcap.certificates.cages`.
+
 All checks are exact (rationals); floats appear only as given in the claims.
 """
 
@@ -48,24 +52,17 @@ from fractions import Fraction
 from typing import Any
 
 from exactcap._version import __version__
-from exactcap.arithmetic.rationals import format_rational, to_rational
-from exactcap.errors import InputError, NumberError
+from exactcap.arithmetic.rationals import format_rational
+from exactcap.certificates.cages import CageWitnesses, judge
+from exactcap.certificates.claims import TYPES as _TYPES
+from exactcap.certificates.claims import parse_claims
+from exactcap.errors import InputError
 from exactcap.geometry.polygon import Orientation, Polygon
-from exactcap.inputs.exact_json import json_integer, json_number
-from exactcap.inputs.limits import DEFAULT_LIMITS
 
 __all__ = ["canonical_polygon_hash", "certify", "content_hash", "parse_claims"]
 
-FORMAT = 1
+FORMAT = 2
 Point = tuple[Fraction, Fraction]
-_TYPES = {
-    1: "concave vertex, concave vertex",
-    2: "concave vertex, edge",
-    3: "parallel edges",
-    4: "convex vertex, edge",
-    5: "convex vertex, concave vertex",
-    6: "convex vertex, convex vertex",
-}
 
 
 def canonical_polygon_hash(vertices: list[Point]) -> str:
@@ -134,85 +131,6 @@ class _Geometry:
         return self.cross(d, self.sub(p, j)) ** 2 / self.dot(d, d)
 
 
-def _feature(raw: Any, where: str) -> tuple[str, int]:
-    if isinstance(raw, dict) and len(raw) == 1:
-        ((name, index),) = raw.items()
-        if name in ("vertex", "edge"):
-            return name, json_integer(index, f"{where}: {name}")
-    raise InputError(f'{where}: a feature is {{"vertex": i}} or {{"edge": j}}, got {raw!r}')
-
-
-def _exact(raw: Any, where: str) -> Fraction:
-    """An exact number of the grasp list, within the size limit of a coordinate."""
-    try:
-        value = to_rational(json_number(raw))
-    except NumberError as error:
-        raise InputError(f"{where}: {error}") from None
-    DEFAULT_LIMITS.check_number(value, where)
-    return value
-
-
-def parse_claims(document: Any) -> tuple[list[dict[str, Any]], Fraction | None]:
-    """Check a GRASPS document against the schema's rules; returns claims and tolerance."""
-    if not isinstance(document, dict) or not isinstance(document.get("grasps"), list):
-        raise InputError("a grasp list is a JSON object with a 'grasps' list")
-    unknown = sorted(set(document) - {"grasps", "polygon", "radius", "tolerance"})
-    if unknown:
-        raise InputError(f"unknown key {unknown[0]!r} in the grasp list")
-    tolerance = None
-    if document.get("tolerance") is not None:
-        tolerance = _exact(document["tolerance"], "tolerance")
-        if tolerance < 0:
-            raise InputError("tolerance must not be negative")
-    default_radius = document.get("radius", 0)
-    claims = []
-    for index, raw in enumerate(document["grasps"]):
-        where = f"grasp {index}"
-        if not isinstance(raw, dict):
-            raise InputError(f"{where}: a claimed grasp is a JSON object")
-        extra = sorted(
-            set(raw) - {"id", "type", "kind", "features", "fingers", "opening", "radius"}
-        )
-        if extra:
-            raise InputError(f"{where}: unknown key {extra[0]!r}")
-        grasp_type = json_integer(raw.get("type"), f"{where}: type")
-        if grasp_type not in _TYPES:
-            raise InputError(f"{where}: 'type' must be an integer 1..6, got {grasp_type!r}")
-        kind = raw.get("kind", "squeezing")
-        if kind not in ("squeezing", "stretching"):
-            raise InputError(f"{where}: 'kind' must be 'squeezing' or 'stretching'")
-        if ("features" in raw) == ("fingers" in raw):
-            raise InputError(f"{where}: give exactly one of 'features' and 'fingers'")
-        claim: dict[str, Any] = {
-            "index": index,
-            "id": raw.get("id"),
-            "type": grasp_type,
-            "kind": kind,
-        }
-        if "features" in raw:
-            if not isinstance(raw["features"], list) or len(raw["features"]) != 2:
-                raise InputError(f"{where}: 'features' is a list of two features")
-            claim["features"] = [_feature(f, where) for f in raw["features"]]
-        else:
-            fingers = raw["fingers"]
-            if (
-                not isinstance(fingers, list)
-                or len(fingers) != 2
-                or not all(isinstance(p, list) and len(p) == 2 for p in fingers)
-            ):
-                raise InputError(f"{where}: 'fingers' is a list of two [x, y] points")
-            claim["fingers"] = [(_exact(x, where), _exact(y, where)) for x, y in fingers]
-            claim["fingers_given"] = fingers
-        if raw.get("opening") is not None:
-            opening = raw["opening"]
-            if not isinstance(opening, list) or len(opening) != 2:
-                raise InputError(f"{where}: 'opening' is [lo, hi]")
-            claim["opening"] = (_exact(opening[0], where), _exact(opening[1], where))
-        claim["radius"] = _exact(raw.get("radius", default_radius), where)
-        claims.append(claim)
-    return claims, tolerance
-
-
 def _bbox_diagonal2(vertices: list[Point]) -> Fraction:
     xs, ys = [x for x, _ in vertices], [y for _, y in vertices]
     return (max(xs) - min(xs)) ** 2 + (max(ys) - min(ys)) ** 2
@@ -261,7 +179,10 @@ def _match(
 
 
 def _witnesses(
-    geometry: _Geometry, claim: dict[str, Any], features: list[tuple[str, int]]
+    geometry: _Geometry,
+    claim: dict[str, Any],
+    features: list[tuple[str, int]],
+    cages: CageWitnesses | None = None,
 ) -> dict[str, Any]:
     """Every deciding expression of the claim, exactly, and the verdict's checks."""
     g, n = geometry, geometry.n
@@ -360,6 +281,13 @@ def _witnesses(
                 )
     elif claim.get("opening") is not None and not checks:
         checks.append("an opening range needs a squeezing grasp of type 1 or 2")
+    cage_grasp = equilibrium and squeezing and actual_type in (1, 2) and claim["radius"] == 0
+    if cages is not None and cage_grasp:
+        witnesses["cage"] = cages.witness(features)
+        if claim.get("question") is not None:
+            checks += judge(claim["question"], witnesses["cage"])
+    elif claim.get("question") is not None and not checks:
+        checks.append("a cage needs an immobilizing squeezing point-finger grasp of type 1 or 2")
     if claim["radius"] != 0:
         checks.append("disc fingers (radius > 0) are not supported yet: only point fingers")
     witnesses["failures"] = checks
@@ -458,11 +386,20 @@ def certify(
     polygon_sha256: str,
     grasps_sha256: str,
     tolerance: Fraction | None = None,
+    cages: bool = False,
 ) -> dict[str, Any]:
-    """The certificate of ``claims`` (from :func:`parse_claims`) on ``polygon``."""
+    """The certificate of ``claims`` (from :func:`parse_claims`) on ``polygon``.
+
+    ``cages`` (``--global``) adds the free space and a cage witness to every immobilizing
+    squeezing point-finger claim (:mod:`exactcap.certificates.cages`); a claim asking
+    ``capture`` or ``caged`` needs it."""
     if polygon.merged_vertices:
         raise InputError("certificates need the polygon as given: do not merge collinear vertices")
     geometry = _Geometry(polygon)
+    asking = [c["index"] for c in claims if c.get("question") is not None]
+    if asking and not cages:
+        raise InputError(f"grasp {asking[0]}: 'capture' and 'caged' need --global")
+    cage_witnesses = CageWitnesses(polygon) if cages else None
     tol2 = (
         tolerance**2 if tolerance is not None else Fraction(1, 10**18) * _bbox_diagonal2(geometry.v)
     )
@@ -474,6 +411,10 @@ def certify(
             "claimed_type": claim["type"],
             "kind": claim["kind"],
         }
+        if claim["radius"] != 0:
+            entry["radius"] = format_rational(claim["radius"])
+        if claim.get("question") is not None:
+            entry["question"] = {k: format_rational(v) for k, v in claim["question"].items()}
         failures: list[str] = []
         features = claim.get("features")
         if features is None:
@@ -502,7 +443,7 @@ def certify(
             if sorted(kind for kind, _ in features) == ["edge", "vertex"]:
                 features = sorted(features, key=lambda f: f[0] != "vertex")  # vertex first
             entry["features"] = [{kind: index} for kind, index in features]
-            witnesses = _witnesses(geometry, claim, features)
+            witnesses = _witnesses(geometry, claim, features, cage_witnesses)
             if claim.get("fingers") is not None:
                 failures += _finger_positions(geometry, claim, features, witnesses, tol2)
             failures += witnesses.pop("failures")
@@ -524,6 +465,7 @@ def certify(
             "given": None if tolerance is None else format_rational(tolerance),
             "squared": format_rational(tol2),
         },
+        **({"free_space": cage_witnesses.free_space()} if cage_witnesses else {}),
         "claims": entries,
         "summary": {
             "claims": len(entries),

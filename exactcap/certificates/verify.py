@@ -22,7 +22,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-FORMAT = 1
+FORMAT = 2  # format 1 (no cage witnesses) is verified too
 MAX_BYTES = 256 * 1024 * 1024
 Point = tuple[Fraction, Fraction]
 Feature = tuple[str, int]
@@ -244,6 +244,135 @@ def interval(poly: Polygon, features: Sequence[Feature], grasp_type: int) -> dic
     }
 
 
+class FreeSpace:
+    """The recorded triangulation of the box minus the polygon, re-checked: distinct
+    vertices (the polygon's among them, the box's four corners), counter-clockwise
+    triangles, every directed edge once, the unpaired ones exactly the box's sides and the
+    polygon's edges, areas adding up to box minus polygon (``proofs/cage_certificate.py``)."""
+
+    def __init__(self, poly: Polygon, record: dict[str, Any]) -> None:
+        p = self.p = [(q(x), q(y)) for x, y in record["vertices"]]
+        at, self.t = record["polygon_vertices"], [tuple(t) for t in record["triangles"]]
+        if len(set(p)) != len(p) or [p[i] for i in at] != poly.v:
+            raise VerificationError("free space: repeated vertex, or not the polygon's vertices")
+        xs, ys = [x for x, _ in p], [y for _, y in p]
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        corners = {(x0, y0), (x1, y0), (x1, y1), (x0, y1)}
+        if not corners <= set(p) or not all(x0 < x < x1 and y0 < y < y1 for x, y in poly.v):
+            raise VerificationError("free space: no box with corners strictly around the polygon")
+        directed: set[tuple[int, int]] = set()
+        area = Fraction(0)
+        self.owners: dict[tuple[int, int], list[int]] = {}
+        for number, tri in enumerate(self.t):
+            if len(tri) != 3 or not all(type(v) is int and 0 <= v < len(p) for v in tri):
+                raise VerificationError(f"free space: triangle {number} is not 3 vertex indices")
+            a, b, c = (p[v] for v in tri)
+            twice = cross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1]))
+            sides = {(tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])}
+            if twice <= 0 or sides & directed:
+                raise VerificationError(f"free space: triangle {number} flat, clockwise or twice")
+            area += twice
+            directed |= sides
+            for u, v in sides:
+                self.owners.setdefault((min(u, v), max(u, v)), []).append(number)
+        w, h = x1 - x0, y1 - y0
+
+        def around(v: int) -> Fraction:  # position along the box's boundary, counter-clockwise
+            x, y = p[v]
+            if y == y0 or x == x1:
+                return x - x0 + (y - y0)
+            return 2 * w + h - (x - x0) + (y1 - y) if y == y1 else 2 * w + 2 * h - (y - y0)
+
+        box = sorted(
+            (v for v, (x, y) in enumerate(p) if x in (x0, x1) or y in (y0, y1)), key=around
+        )
+        outer = {(box[i - 1], box[i]) for i in range(len(box))}
+        hole = {(at[j], at[(j + 1) % poly.n])[:: -poly.s] for j in range(poly.n)}
+        polygon2 = sum((cross(poly.v[i - 1], poly.v[i]) for i in range(poly.n)), Fraction(0))
+        polygon2 = polygon2 * poly.s  # twice the polygon's area
+        unpaired = {e for e in directed if e[::-1] not in directed}
+        if unpaired != outer | hole or area != 2 * w * h - polygon2:
+            raise VerificationError(
+                "free space: the triangles do not tile the box minus the polygon"
+            )
+
+    def level(self, edge: Sequence[int], t: int) -> Fraction:
+        """The least squared distance between a triangulation edge and triangle ``t``: zero
+        when they share a vertex, else between a vertex of one and a side of the other."""
+        if set(edge) & set(self.t[t]):
+            return Fraction(0)
+        (a, b), corners = [self.p[v] for v in edge], [self.p[v] for v in self.t[t]]
+        sides = [(corners[i - 1], corners[i]) for i in range(3)]
+        to_sides = [segment2(x, s, e) for x in (a, b) for s, e in sides]
+        return min(to_sides + [segment2(c, a, b) for c in corners])
+
+    def link(self, moved: Sequence[int], fixed: int) -> dict[str, Any]:
+        """The record of the link moving one factor across an edge (``cages.py``)."""
+        across = sorted(set(self.t[moved[0]]) & set(self.t[moved[1]]))
+        if len(across) != 2 or moved[0] == moved[1]:
+            raise VerificationError(f"cage: triangles {list(moved)} share no edge")
+        d2 = text(self.level(across, fixed))
+        return {"moved": list(moved), "fixed": fixed, "across": across, "d2": d2}
+
+    def holds(self, t: int, x: Point) -> bool:
+        a, b, c = (self.p[v] for v in self.t[t])
+        return all(cross((e[0] - s[0], e[1] - s[1]), (x[0] - s[0], x[1] - s[1])) >= 0
+                   for s, e in ((a, b), (b, c), (c, a)))  # fmt: skip
+
+    def apart(self, piece: Sequence[int]) -> bool:
+        """Whether the piece's two triangles are disjoint (share no vertex)."""
+        return not set(self.t[piece[0]]) & set(self.t[piece[1]])
+
+
+def check_cage(
+    poly: Polygon, space: FreeSpace, where: str, features: list[Feature], cage: dict[str, Any]
+) -> Fraction:
+    """Re-check a cage witness (``exactcap/certificates/cages.py``); returns ``d+^2``."""
+    (_, m), (kind, j) = features
+    first, second = poly.v[m], poly.v[j]
+    if kind == "edge":
+        d = poly.d(j)
+        t = dot(poly.sub(m, j), d) / dot(d, d)
+        second = (poly.v[j][0] + t * d[0], poly.v[j][1] + t * d[1])
+    fingers = [[text(c) for c in first], [text(c) for c in second]]
+    expect(f"{where} fingers", cage["fingers"], fingers)
+    d2, piece = q(cage["d2"]), tuple(cage["piece"])
+    component = {tuple(p) for p in cage["component"]}
+    for i, k in component:
+        if not (type(i) is int and type(k) is int and 0 <= i <= k < len(space.t)):
+            raise VerificationError(f"{where}: piece {[i, k]} is not two sorted triangles")
+        if not space.apart((i, k)):
+            raise VerificationError(f"{where}: piece {[i, k]} holds a diagonal configuration")
+    a, b = piece
+    inside = space.holds(a, first) and space.holds(b, second)
+    swapped = space.holds(b, first) and space.holds(a, second)
+    if piece not in component or not (inside or swapped):
+        raise VerificationError(f"{where}: the grasp is not in its piece, or it is not in K")
+    leaving = []
+    for i, k in sorted(component):
+        for moving, fixed in ((i, k), (k, i)):
+            for u, v in ((0, 1), (1, 2), (2, 0)):
+                edge = tuple(sorted((space.t[moving][u], space.t[moving][v])))
+                for other in space.owners[(edge[0], edge[1])]:
+                    if other != moving and tuple(sorted((other, fixed))) not in component:
+                        leaving.append(space.link((moving, other), fixed))
+    leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
+    expect(f"{where} leaving", cage["leaving"], leaving)
+    if any(q(record["d2"]) < d2 for record in leaving):
+        raise VerificationError(f"{where}: a link leaves the component below d+")
+    at = sorted(piece)
+    for number, step in enumerate(cage["escape"]):
+        moved, fixed = step["moved"], step["fixed"]
+        expect(f"{where} escape[{number}]", step, space.link(moved, fixed))
+        if sorted((moved[0], fixed)) != at or q(step["d2"]) > d2:
+            raise VerificationError(f"{where} escape[{number}]: not from the last piece, or > d+")
+        at = sorted((moved[1], fixed))
+    gap = (first[0] - second[0], first[1] - second[1])
+    if space.apart(at) or dot(gap, gap) > d2:
+        raise VerificationError(f"{where}: the escape does not reach the diagonal from the grasp")
+    return d2
+
+
 def segment2(point: Point, a: Point, b: Point) -> Fraction:
     u, w = (b[0] - a[0], b[1] - a[1]), (point[0] - a[0], point[1] - a[1])
     t = min(Fraction(1), max(Fraction(0), dot(w, u) / dot(u, u)))
@@ -290,7 +419,9 @@ def at_foot(poly: Polygon, claim: dict[str, Any], features: list[Feature], tol2:
     return True
 
 
-def check_claim(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> None:
+def check_claim(
+    poly: Polygon, claim: dict[str, Any], tol2: Fraction, space: FreeSpace | None = None
+) -> None:
     """Recompute one claim; raise VerificationError naming the first difference."""
     where = f"claim {claim['index']}"
     failures: list[str] = []
@@ -346,6 +477,19 @@ def check_claim(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> None:
                     failures.append("opening outside the interval")
         elif "interval" in witnesses:
             raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
+        cage_grasp = equilibrium and kind == "squeezing" and grasp_type in (1, 2)
+        if space is not None and cage_grasp and q(claim.get("radius", "0")) == 0:
+            d2 = check_cage(poly, space, f"{where} cage", features, witnesses["cage"])
+            for key, value in claim.get("question", {}).items():
+                asked = q(value)
+                if key not in ("capture", "caged") or asked < 0:
+                    raise VerificationError(f"{where}: bad question {key!r}")
+                if asked * asked >= d2 if key == "caged" else asked * asked != d2:
+                    failures.append(f"not {key} at {value}")
+        elif "cage" in witnesses:
+            raise VerificationError(f"{where}: a cage witness is recorded for a grasp with none")
+    if "question" in claim and not (features and "cage" in claim["witnesses"]):
+        failures.append("a cage question without a cage witness")
     expect(
         f"{where} verdict", claim["verdict"], "fails" if failures or claim["reasons"] else "holds"
     )
@@ -372,8 +516,11 @@ def _verify(certificate: dict[str, Any], check_hash: bool) -> str:
     if not isinstance(certificate, dict):
         raise VerificationError("a certificate is a JSON object")
     kind = certificate.get("certificate")
-    if kind != "exactcap grasp certificate" or certificate.get("format") != FORMAT:
-        raise VerificationError("not an exactcap grasp certificate of format 1")
+    form = certificate.get("format")
+    if kind != "exactcap grasp certificate" or form not in (1, FORMAT):
+        raise VerificationError("not an exactcap grasp certificate of format 1 or 2")
+    if form == 1 and "free_space" in certificate:
+        raise VerificationError("a format 1 certificate has no free space")
     body = {k: v for k, v in certificate.items() if k != "certificate_sha256"}
     recorded_polygon = certificate["polygon"]
     poly = Polygon(recorded_polygon["vertices"])
@@ -390,9 +537,10 @@ def _verify(certificate: dict[str, Any], check_hash: bool) -> str:
         expected = q(tolerance["given"]) ** 2
     expect("tolerance squared", tolerance["squared"], text(expected))
     tol2 = expected
+    space = FreeSpace(poly, certificate["free_space"]) if "free_space" in certificate else None
     for position, claim in enumerate(certificate["claims"]):
         expect(f"claim {position} index", claim["index"], position)
-        check_claim(poly, claim, tol2)
+        check_claim(poly, claim, tol2, space)
     verdicts = [c["verdict"] for c in certificate["claims"]]
     summary = {
         "claims": len(verdicts),

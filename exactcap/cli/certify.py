@@ -41,6 +41,14 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         help="absolute tolerance for matching finger coordinates (exact number; default "
         "1e-9 times the bounding-box diagonal)",
     )
+    certify_parser.add_argument(
+        "--global",
+        dest="whole_polygon",
+        action="store_true",
+        help="certify the whole-polygon capture opening d+ of every immobilizing squeezing "
+        "point-finger claim (free-space triangulation, caged component, escape chain); "
+        "needed by claims with 'capture' or 'caged'",
+    )
     add_max_vertices_option(certify_parser)
     return certify_parser
 
@@ -75,6 +83,7 @@ def run(arguments: argparse.Namespace) -> int:
             polygon_sha256=hashlib.sha256(polygon_bytes).hexdigest(),
             grasps_sha256=hashlib.sha256(grasps_bytes).hexdigest(),
             tolerance=tolerance,
+            cages=arguments.whole_polygon,
         )
     except InputError as error:
         raise error.at(where) from None

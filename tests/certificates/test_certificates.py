@@ -159,9 +159,11 @@ def set_leaf(node: Any, path: tuple[Any, ...], value: Any) -> None:
 
 #: Leaves that are the claim's own inputs or informational text, not recomputed witnesses:
 #: a change there is caught by the integrity hash (and by --grasps style re-checks), while
-#: a change anywhere else must be caught by the recomputation itself.
+#: a change anywhere else must be caught by the recomputation itself. ``format``: a format-2
+#: certificate without whole-polygon parts is a valid format-1 one (2 -> 1 is no false fact).
 INFORMATIONAL = {
     "tool", "inputs", "id", "reasons", "claimed_type", "opening", "kind", "given", "finger",
+    "format", "question",
 }  # fmt: skip
 
 
@@ -218,8 +220,10 @@ def test_verifier_is_independent() -> None:
         "fractions",
         "typing",
     }
-    # "a few hundred lines at most": 440 since it converts numbers beyond 4300 digits itself
-    assert len(source.splitlines()) <= 440
+    # "a few hundred lines at most": 440 since it converts numbers beyond 4300 digits
+    # itself, 590 since it re-checks cage witnesses (the free-space tiling, the component,
+    # the escape chain); the README states the count
+    assert len(source.splitlines()) <= 590
 
 
 def test_schemas_describe_the_files() -> None:

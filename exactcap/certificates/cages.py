@@ -1,0 +1,221 @@
+"""Cage witnesses: why a grasp's capture opening ``d+`` is exactly what the sweep says.
+
+``exactcap certify ... --global`` adds, for the whole polygon, the free-space triangulation
+the sweep of :mod:`exactcap.cages.capture` works on, and for every immobilizing squeezing
+point-finger claim a *cage witness*:
+
+* ``d2`` -- ``d+^2``, from the sweep;
+* ``piece`` -- the piece ``{T_a, T_b}`` holding the grasp (``fingers``, exact);
+* ``component`` -- a set ``K`` of pieces ``[i, j]`` (``i <= j``, sorted), every one made of
+  two disjoint triangles, and ``leaving`` -- every link from a piece of ``K`` to a piece
+  outside it (sorted by ``moved``, then ``fixed``), with its exact level, each ``>= d2``.
+  Then below ``d+`` the grasp's component of the sublevel set stays in ``K`` and never
+  reaches the diagonal: the part cannot escape;
+* ``escape`` -- a chain of links from ``piece`` to a piece whose triangles touch (where the
+  fingers can meet), each link's level ``<= d2``: at ``d+`` the part can escape.
+
+A link ``{"moved": [i, k], "fixed": t, "across": [u, v], "d2": ...}`` leads from the piece
+``{T_i, T_t}`` to ``{T_k, T_t}`` through the edge ``uv`` that ``T_i`` and ``T_k`` share; its
+level is the least squared distance between that edge and ``T_t``. Why these facts are enough
+is :mod:`proofs.cage_certificate` (the argument of :mod:`exactcap.cages.capture`, step 3,
+read as a separation).
+
+Here ``K`` is the class of the grasp's piece under the links below ``d+`` and the chain a
+breadth-first path under the links up to ``d+``, both read from the cover's exact link
+values (frame units, converted to the user's); :mod:`exactcap.certificates.verify`
+recomputes every level in the user's coordinates on its own.
+
+Cost: O(L) for the L links of the cover (``L ~ m^2`` for ``m = n + 6`` triangles) per claim,
+after the cover's O(n^2 log n); the witness holds O(|K|) pieces and links.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from exactcap.arithmetic.rationals import format_rational
+from exactcap.cages.capture import FreeSpaceCover, GraspSink, grasp_sinks, sweep_cover
+from exactcap.cages.merge_tree import Ratio
+from exactcap.errors import InputError
+from exactcap.geometry.polygon import Polygon
+
+__all__ = ["CageWitnesses", "judge", "parse_question"]
+
+Feature = tuple[str, int]
+
+
+class CageWitnesses:
+    """The free space of one polygon and the cage witness of any of its grasps."""
+
+    def __init__(self, polygon: Polygon) -> None:
+        """Triangulate and build the sweep's cover once. O(n^2 log n)."""
+        self.ring = polygon.ring
+        self.cover = FreeSpaceCover(self.ring)
+        self._ring_of_user = {u: k for k, u in enumerate(self.ring.user_vertex)}
+        self._ring_edge_of_user = {chain[0]: k for k, chain in enumerate(self.ring.user_chain)}
+        ends = self.cover.link_ends
+        self._adjacent: list[list[int]] = [[] for _ in self.cover.node_values]
+        for link, (a, b) in enumerate(ends):
+            self._adjacent[a].append(link)
+            self._adjacent[b].append(link)
+
+    def free_space(self) -> dict[str, Any]:
+        """The triangulation in the user's coordinates; ``polygon_vertices[i]`` is the
+        triangulation vertex at user vertex ``i``."""
+        tri, frame = self.cover.triangulation, self.ring.frame
+        return {
+            "vertices": [
+                [format_rational(frame.coordinate(x)), format_rational(frame.coordinate(y))]
+                for x, y in zip(tri.xs, tri.ys, strict=True)
+            ],
+            "polygon_vertices": [self._ring_of_user[i] for i in range(len(self.ring))],
+            "triangles": [list(t) for t in tri.triangles],
+        }
+
+    def _sink(self, features: Sequence[Feature]) -> GraspSink:
+        (_, m), (kind, other) = features
+        ring_other = (
+            self._ring_of_user[other] if kind == "vertex" else self._ring_edge_of_user[other]
+        )
+        shape = 0 if kind == "vertex" else 1
+        return grasp_sinks(self.ring, [shape], [self._ring_of_user[m]], [ring_other])[0]
+
+    def _user(self, value: Ratio) -> Fraction:
+        return self.ring.frame.squared_length(Fraction(*value))
+
+    def _link(self, link: int, start: int) -> tuple[int, dict[str, Any]]:
+        """The piece a link leads to from ``start``, and its record."""
+        m = self.cover.size
+        a, b = self.cover.link_ends[link]
+        end = b if a == start else a
+        (i, j), (k, o) = divmod(start, m), divmod(end, m)
+        if i == k:
+            fixed, moved = i, (j, o)
+        elif i == o:
+            fixed, moved = i, (j, k)
+        elif j == k:
+            fixed, moved = j, (i, o)
+        else:
+            fixed, moved = j, (i, k)
+        tri = self.cover.triangulation
+        across = sorted(set(tri.triangles[moved[0]]) & set(tri.triangles[moved[1]]))
+        record = {
+            "moved": list(moved),
+            "fixed": fixed,
+            "across": across,
+            "d2": format_rational(self._user(self.cover.link_values[link])),
+        }
+        return end, record
+
+    def witness(self, features: Sequence[Feature]) -> dict[str, Any]:
+        """The cage witness of a vertex-vertex or vertex-edge grasp (user indices, vertex
+        first) that is an immobilizing squeezing grasp (the caller has checked)."""
+        cover, m = self.cover, self.cover.size
+        sink = self._sink(features)
+        start = cover.sink_piece(sink)
+        (opening,) = sweep_cover(self.ring, cover, [sink])
+        d2 = opening.capture.squared
+        frame_d2 = d2 * self.ring.frame.scale**2
+
+        def below(link: int, strict: bool) -> bool:
+            num, den = cover.link_values[link]
+            return num < frame_d2 * den if strict else num <= frame_d2 * den
+
+        component = self._reach(start, lambda link: below(link, True))
+        leaving = []
+        for piece in sorted(component):
+            for link in self._adjacent[piece]:
+                end, record = self._link(link, piece)
+                if end not in component:
+                    leaving.append(record)
+        leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
+        return {
+            "piece": _pair(start, m),
+            "fingers": [
+                [format_rational(c) for c in self.ring.user_point(*point)]
+                for point in (sink.first, sink.second)
+            ],
+            "d2": format_rational(d2),
+            "component": [_pair(p, m) for p in sorted(component)],
+            "leaving": leaving,
+            "escape": self._escape(start, lambda link: below(link, False)),
+        }
+
+    def _reach(self, start: int, usable: Any) -> set[int]:
+        seen = {start}
+        queue = deque([start])
+        while queue:
+            piece = queue.popleft()
+            for link in self._adjacent[piece]:
+                end, _ = self._link(link, piece)
+                if end not in seen and usable(link):
+                    seen.add(end)
+                    queue.append(end)
+        return seen
+
+    def _escape(self, start: int, usable: Any) -> list[dict[str, Any]]:
+        """A shortest chain of usable links from ``start`` to a piece of touching triangles."""
+        values = self.cover.node_values
+        parent: dict[int, tuple[int, dict[str, Any]] | None] = {start: None}
+        queue = deque([start])
+        while queue:
+            piece = queue.popleft()
+            if values[piece][0] == 0:
+                chain = []
+                while parent[piece] is not None:
+                    previous, record = parent[piece]  # type: ignore[misc]
+                    chain.append(record)
+                    piece = previous
+                return chain[::-1]
+            for link in sorted(self._adjacent[piece]):
+                end, record = self._link(link, piece)
+                if end not in parent and usable(link):
+                    parent[end] = (piece, record)
+                    queue.append(end)
+        raise AssertionError("the sweep's escape level admits no chain to the diagonal")
+
+
+def _pair(piece: int, m: int) -> list[int]:
+    return list(divmod(piece, m))
+
+
+def parse_question(raw: dict[str, Any], where: str, exact: Any) -> dict[str, Fraction] | None:
+    """A claim's cage question: ``{"capture": d}`` (``d+`` is exactly ``d``) or ``{"caged": c}``
+    (the part cannot escape at opening ``c``, that is ``c < d+``); at most one, ``>= 0``."""
+    asked = [key for key in ("capture", "caged") if raw.get(key) is not None]
+    if not asked:
+        return None
+    if len(asked) > 1:
+        raise InputError(f"{where}: give at most one of 'capture' and 'caged'")
+    value = exact(raw[asked[0]], f"{where}: {asked[0]}")
+    if value < 0:
+        raise InputError(f"{where}: '{asked[0]}' must not be negative")
+    return {asked[0]: value}
+
+
+def opening_text(squared: Fraction) -> str:
+    """``sqrt(squared)`` exactly: a rational when it is one, else ``sqrt(...)``."""
+    num, den = squared.numerator, squared.denominator
+    root_num, root_den = math.isqrt(num), math.isqrt(den)
+    if root_num * root_num == num and root_den * root_den == den:
+        return format_rational(Fraction(root_num, root_den))
+    return f"sqrt({format_rational(squared)})"
+
+
+def judge(question: dict[str, Fraction], witness: dict[str, Any]) -> list[str]:
+    """Why the cage question fails on the witness's ``d+`` (empty when it holds)."""
+    d2 = Fraction(witness["d2"])
+    ((key, value),) = question.items()
+    plus = opening_text(d2)
+    if key == "capture" and value * value != d2:
+        return [f"the capture opening d+ is {plus}, not {format_rational(value)}"]
+    if key == "caged" and value * value >= d2:
+        return [
+            f"not caged at {format_rational(value)}: the part can escape at d+ = {plus} "
+            f"(opening^2 = {format_rational(value * value)} >= {format_rational(d2)})"
+        ]
+    return []
