@@ -10,6 +10,7 @@ Run all of them with ``python -m proofs``.
 from __future__ import annotations
 
 from proofs import (
+    cage_certificate,
     capture_pieces,
     cone,
     convex_convex,
@@ -32,4 +33,5 @@ MODULES = (
     convex_convex,
     grown_boundary,
     capture_pieces,
+    cage_certificate,
 )

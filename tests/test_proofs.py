@@ -69,7 +69,7 @@ def test_proofs_run_as_a_module() -> None:
     result = subprocess.run(
         [sys.executable, "-m", "proofs"], capture_output=True, text=True, check=True
     )
-    assert result.stdout.count("checked") == 19
+    assert result.stdout.count("checked") == 22
 
 
 def test_endpoints_fails_with_a_wrong_closed_form() -> None:
