@@ -45,6 +45,9 @@ LAYERS = {
 #: Thin re-exports kept for users; they import down, nothing imports them.
 FACADES = {"__init__", "analysis", "fuzz", "strategies", "verify"}
 MAX_MODULE_LINES = 600
+#: The one exception: the certificate verifier stays ONE standard-library-only module a
+#: reviewer reads whole (point, disc and cage witnesses; its own square-root arithmetic).
+LONGER_MODULES = {"exactcap/certificates/verify.py": 880}
 MAX_CLASS_LINES = 150
 
 
@@ -181,7 +184,7 @@ def test_rooms_stay_small() -> None:
     for path in source_files():
         text = path.read_text()
         lines = text.count("\n")
-        if lines > MAX_MODULE_LINES:
+        if lines > LONGER_MODULES.get(str(path.relative_to(ROOT)), MAX_MODULE_LINES):
             too_long.append(f"{path.relative_to(ROOT)}: {lines} lines")
         for node in ast.walk(ast.parse(text)):
             if isinstance(node, ast.ClassDef):

@@ -56,6 +56,7 @@ from exactcap.arithmetic.rationals import format_rational
 from exactcap.certificates.cages import CageWitnesses, judge
 from exactcap.certificates.claims import TYPES as _TYPES
 from exactcap.certificates.claims import parse_claims
+from exactcap.certificates.discs import DiscClaims
 from exactcap.errors import InputError
 from exactcap.geometry.polygon import Orientation, Polygon
 
@@ -288,8 +289,6 @@ def _witnesses(
             checks += judge(claim["question"], witnesses["cage"])
     elif claim.get("question") is not None and not checks:
         checks.append("a cage needs an immobilizing squeezing point-finger grasp of type 1 or 2")
-    if claim["radius"] != 0:
-        checks.append("disc fingers (radius > 0) are not supported yet: only point fingers")
     witnesses["failures"] = checks
     return witnesses
 
@@ -404,6 +403,7 @@ def certify(
         tolerance**2 if tolerance is not None else Fraction(1, 10**18) * _bbox_diagonal2(geometry.v)
     )
     entries = []
+    disc_claims: DiscClaims | None = None
     for claim in claims:
         entry: dict[str, Any] = {
             "index": claim["index"],
@@ -416,6 +416,18 @@ def certify(
         if claim.get("question") is not None:
             entry["question"] = {k: format_rational(v) for k, v in claim["question"].items()}
         failures: list[str] = []
+        if claim["radius"] != 0:
+            if claim["radius"] < 0:
+                raise InputError(f"grasp {claim['index']}: the radius must not be negative")
+            disc_claims = disc_claims or DiscClaims(polygon)
+            fields, failures = disc_claims.entry(claim, tol2)
+            if claim.get("question") is not None:
+                failures.append("a cage question needs point fingers (radius 0)")
+            entry.update(fields)
+            entry["verdict"] = "fails" if failures else "holds"
+            entry["reasons"] = failures
+            entries.append(entry)
+            continue
         features = claim.get("features")
         if features is None:
             matches = []

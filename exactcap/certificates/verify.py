@@ -8,9 +8,21 @@ certificate's documentation, ``exactcap/certificates/certify.py``), which tests 
 type needs, the capturing interval of paper IV-B and the claim's verdict. Any recorded
 number, index or verdict that differs from the recomputation is reported by name.
 
+Format 2 adds two kinds of witness, both recomputed here from the polygon alone:
+
+* cages (``certify --global``, ``exactcap/certificates/cages.py``): the free-space
+  triangulation is re-checked to tile the box minus the polygon (:class:`FreeSpace`), every
+  link leaving the grasp's component and every link of its escape chain is recomputed
+  exactly (:func:`check_cage`); ``proofs/cage_certificate.py`` says why that proves ``d+``;
+* disc fingers (``exactcap/certificates/discs.py``): offset vertices, the grown pieces at
+  them (re-checked at distance ``>= r`` from every edge), cones and the IV-B candidates in
+  this module's own square-root arithmetic (:class:`Root`: signs by integer squaring).
+
 Usage: ``python -m exactcap.verify CERT.json`` (or ``exactcap verify CERT.json``); exit
 status 0 when the certificate verifies, 1 when it does not, 2 when it cannot be read.
-Cost: O(n^2) for the simplicity check of an n-gon, O(n) per claim.
+Cost: O(n^2) for the simplicity check of an n-gon, O(n) per point claim, O(n) surd
+operations per disc claim (each sign exponential in the number of distinct radicands, at
+most four), O(|K| m) per cage witness for a component of |K| pieces and m triangles.
 """
 
 from __future__ import annotations
@@ -20,6 +32,7 @@ import json
 import sys
 from collections.abc import Sequence
 from fractions import Fraction
+from math import isqrt
 from typing import Any
 
 FORMAT = 2  # format 1 (no cage witnesses) is verified too
@@ -419,6 +432,272 @@ def at_foot(poly: Polygon, claim: dict[str, Any], features: list[Feature], tol2:
     return True
 
 
+class Root:
+    """An exact real ``sum c * sqrt(r1) * sqrt(r2) ...`` (integer radicands ``r > 1``), for
+    disc fingers. ``sign`` splits off the largest radicand ``s``, ``x = a + b sqrt(s)``, and
+    decides by the signs of ``a``, ``b`` and ``a^2 - b^2 s`` (integer squaring, recursively)."""
+
+    def __init__(self, terms: dict[tuple[int, ...], Fraction] | Fraction | int = 0) -> None:
+        if not isinstance(terms, dict):
+            terms = {(): Fraction(terms)}
+        self.t = {m: c for m, c in terms.items() if c}
+
+    @staticmethod
+    def sqrt(value: Fraction) -> Root:
+        """``sqrt(value)`` for a rational ``value >= 0``: ``sqrt(p q) / q``."""
+        n, d = value.numerator * value.denominator, value.denominator
+        if n < 0:
+            raise VerificationError(f"square root of {value}")
+        r = isqrt(n)
+        return Root(Fraction(r, d)) if r * r == n else Root({(n,): Fraction(1, d)})
+
+    @staticmethod
+    def read(record: object) -> Root:
+        """A recorded value: a list of ``[coefficient, [radicands]]`` terms."""
+        if not isinstance(record, list):
+            raise VerificationError(f"expected a list of surd terms, got {record!r}")
+        out = Root()
+        for coefficient, radicands in record:
+            if not all(type(r) is int and r > 1 for r in radicands):
+                raise VerificationError(f"bad radicands {radicands!r}")
+            factor, monomial = prod_roots(radicands)
+            out = out + Root({monomial: factor * q(coefficient)})
+        return out
+
+    def __add__(self, other: Root | Fraction | int) -> Root:
+        out = dict(self.t)
+        for m, c in lift(other).t.items():
+            out[m] = out.get(m, Fraction(0)) + c
+        return Root(out)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Root:
+        return Root({m: -c for m, c in self.t.items()})
+
+    def __sub__(self, other: Root | Fraction | int) -> Root:
+        return self + -lift(other)
+
+    def __rsub__(self, other: Fraction | int) -> Root:
+        return lift(other) - self
+
+    def __mul__(self, other: Root | Fraction | int) -> Root:
+        out: dict[tuple[int, ...], Fraction] = {}
+        for m1, c1 in self.t.items():
+            for m2, c2 in lift(other).t.items():
+                factor, monomial = prod_roots([*m1, *m2])
+                out[monomial] = out.get(monomial, Fraction(0)) + factor * c1 * c2
+        return Root(out)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: Fraction | int) -> Root:
+        return Root({m: c / other for m, c in self.t.items()})
+
+    def bounds(self) -> tuple[Fraction, Fraction]:
+        """Rationals ``lo <= self <= hi`` (integer square roots to 2^-40)."""
+        lo = hi = Fraction(0)
+        for monomial, c in self.t.items():
+            n = 1
+            for r in monomial:
+                n *= r
+            root = isqrt(n << 80)
+            low, high = Fraction(root, 1 << 40), Fraction(root + (root * root < n << 80), 1 << 40)
+            lo, hi = lo + c * (low if c > 0 else high), hi + c * (high if c > 0 else low)
+        return lo, hi
+
+    def sign(self) -> int:
+        if not self.t or set(self.t) == {()}:
+            value = self.t.get((), Fraction(0))
+            return (value > 0) - (value < 0)
+        top = max(r for m in self.t for r in m)
+        a = Root({m: c for m, c in self.t.items() if top not in m})
+        b = Root({tuple(r for r in m if r != top): c for m, c in self.t.items() if top in m})
+        sa, sb = a.sign(), b.sign()
+        if sb in (0, sa):
+            return sa
+        return sb if sa == 0 else sa * (a * a - b * b * top).sign()
+
+
+def lift(value: Root | Fraction | int) -> Root:
+    return value if isinstance(value, Root) else Root(value)
+
+
+def prod_roots(radicands: Sequence[int]) -> tuple[Fraction, tuple[int, ...]]:
+    """``prod sqrt(r)`` as ``coefficient * monomial``, pairs of equal radicands taken out."""
+    coefficient, inside = Fraction(1), list[int]()
+    for r in sorted(radicands):
+        if inside and inside[-1] == r:
+            coefficient *= inside.pop()
+        else:
+            inside.append(r)
+    return coefficient, tuple(inside)
+
+
+def same(where: str, recorded: object, computed: Root) -> None:
+    if (Root.read(recorded) - computed).sign() != 0:
+        raise VerificationError(f"{where}: recorded {recorded!r} is not the recomputed value")
+
+
+class Grown:
+    """The polygon grown by ``r``: offset corners at concave vertices and the straight pieces
+    of the grown boundary at them, re-checked at distance ``>= r`` from every edge."""
+
+    def __init__(self, poly: Polygon, r: Fraction) -> None:
+        self.poly, self.r = poly, r
+
+    def offset(self, j: int) -> Root:
+        """``cross(d_j, p)`` on edge ``j``'s offset line, outside at distance ``r``."""
+        d = self.poly.d(j)
+        moved = Root.sqrt(dot(d, d)) * (self.poly.s * self.r)
+        return cross(d, self.poly.v[j % self.poly.n]) - moved
+
+    def corner(self, i: int) -> tuple[Any, Any]:
+        """The offset vertex of concave vertex ``i``: its two edges' offset lines meet."""
+        a, b = self.poly.d(i - 1), self.poly.d(i)
+        ka, kb, det = self.offset(i - 1), self.offset(i), cross(a, b)
+        return ((ka * b[0] - kb * a[0]) / det, (ka * b[1] - kb * a[1]) / det)
+
+    def end(self, j: int, at: int) -> tuple[Any, Any]:
+        """Where edge ``j``'s offset ends at its vertex ``at``: that vertex's offset vertex
+        if concave, else the start of its arc."""
+        if self.poly.concave(at % self.poly.n):
+            return self.corner(at)
+        nu, d = self.poly.nu(j), self.poly.d(j)
+        scale = Root.sqrt(dot(d, d)) * self.r / dot(d, d)
+        v = self.poly.v[at % self.poly.n]
+        return (v[0] - scale * nu[0], v[1] - scale * nu[1])
+
+    def free(self, p: Any, e: Any) -> bool:
+        """Whether the segment ``pe`` stays at distance ``>= r`` from every edge (at equal
+        distance it touches). Meeting segments fail; else the four end-to-segment distances.
+        An edge whose bounding box is more than ``r`` from the segment's (rational bounds of
+        the surds) is far without more ado."""
+        r2 = self.r * self.r
+        bx = [bound for c in (p[0], e[0]) for bound in lift(c).bounds()]
+        by = [bound for c in (p[1], e[1]) for bound in lift(c).bounds()]
+        for j in range(self.poly.n):
+            a, b = self.poly.v[j], self.poly.v[(j + 1) % self.poly.n]
+            gap_x = max(min(a[0], b[0]) - max(bx), min(bx) - max(a[0], b[0]))
+            gap_y = max(min(a[1], b[1]) - max(by), min(by) - max(a[1], b[1]))
+            if max(gap_x, gap_y) > self.r:
+                continue
+            o = [orient(p, e, a), orient(p, e, b), orient(a, b, p), orient(a, b, e)]
+            if any(o) and o[0] * o[1] <= 0 and o[2] * o[3] <= 0:
+                return False
+            pairs = ((p, a, b), (e, a, b), (a, p, e), (b, p, e))
+            if not all(far(x, s, t, r2) for x, s, t in pairs):
+                return False
+        return True
+
+
+def orient(a: Any, b: Any, c: Any) -> int:
+    return rcross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1])).sign()
+
+
+def far(x: Any, a: Any, b: Any, r2: Fraction) -> bool:
+    """``dist(x, segment ab)^2 >= r2``, without dividing by a surd."""
+    u, w = (b[0] - a[0], b[1] - a[1]), (x[0] - a[0], x[1] - a[1])
+    t, length2 = rdot(w, u), rdot(u, u)
+    if t.sign() <= 0 or (t - length2).sign() >= 0:
+        z = w if t.sign() <= 0 else (x[0] - b[0], x[1] - b[1])
+        return (rdot(z, z) - r2).sign() >= 0
+    return (rcross(u, w) * rcross(u, w) - length2 * r2).sign() >= 0
+
+
+def rcross(p: Any, r: Any) -> Root:
+    return lift(p[0] * r[1] - p[1] * r[0])
+
+
+def rdot(p: Any, r: Any) -> Root:
+    return lift(p[0] * r[0] + p[1] * r[1])
+
+
+def same_points(where: str, recorded: list[Any], computed: list[Any]) -> None:
+    if len(recorded) != len(computed):
+        raise VerificationError(f"{where}: {len(recorded)} points recorded, {len(computed)} due")
+    for number, (point, value) in enumerate(zip(recorded, computed, strict=True)):
+        same(f"{where}[{number}].x", point[0], value[0])
+        same(f"{where}[{number}].y", point[1], value[1])
+
+
+def ray_distance2(end: Any, apex: Any, u: Point) -> Root:
+    """Squared distance from ``end`` to the ray from ``apex`` along rational ``u``."""
+    off = (end[0] - apex[0], end[1] - apex[1])
+    if rdot(off, u).sign() <= 0:
+        return rdot(off, off)
+    return rcross(u, off) * rcross(u, off) / dot(u, u)
+
+
+def check_disc(poly: Polygon, claim: dict[str, Any], r: Fraction, tol2: Fraction) -> list[str]:
+    """Re-check a disc-finger type-1 claim at the offset vertices of two concave vertices
+    (``exactcap/certificates/discs.py``); returns the failures."""
+    where, grown, w = f"claim {claim['index']}", Grown(poly, r), claim["witnesses"]
+    (k1, m), (k2, k) = [next(iter(f.items())) for f in claim["features"]]
+    if (k1, k2) != ("vertex", "vertex") or m == k or not (poly.concave(m) and poly.concave(k)):
+        raise VerificationError(f"{where}: disc witnesses need two distinct concave vertices")
+    expect(f"{where} type", w["type"], 1)
+    corners = [grown.corner(m), grown.corner(k)]
+    ends = [[grown.end(i - 1, i - 1), grown.end(i, i + 1)] for i in (m, k)]
+    same_points(f"{where} corners", w["corners"], corners)
+    for number, pair in enumerate(ends):
+        same_points(f"{where} ends[{number}]", w["ends"][number], pair)
+        if not (grown.free(pair[0], corners[number]) and grown.free(corners[number], pair[1])):
+            raise VerificationError(f"{where}: a grown piece at corner {number} is nearer than r")
+    expect(f"{where} ends", len(w["ends"]), 2)
+    for number, match in enumerate(claim.get("matches", [])):
+        finger = (q(match["finger"][0]), q(match["finger"][1]))
+        at = corners[[m, k].index(match["vertex"])]
+        gap = (at[0] - finger[0], at[1] - finger[1])
+        same(f"{where} finger {number} d2", match["d2"], rdot(gap, gap))
+        if (rdot(gap, gap) - tol2).sign() > 0:
+            raise VerificationError(f"{where}: finger {number} is not within tolerance")
+    vector = (corners[1][0] - corners[0][0], corners[1][1] - corners[0][1])
+    minus = (-vector[0], -vector[1])
+    squeezing = claim["kind"] == "squeezing"
+    at_m, at_k = (vector, minus) if squeezing else (minus, vector)
+    inside: list[bool] = []
+    for label, vertex, direction in (("cone_first", m, at_m), ("cone_second", k, at_k)):
+        a, b = poly.nu(vertex - 1), poly.nu(vertex)
+        c, x1, x2 = cross(a, b), rcross(direction, b), rcross(a, direction)
+        test = w["tests"][label]
+        inside.append((x1 * c).sign() > 0 and (x2 * c).sign() > 0)
+        due = {"vertex": vertex, "c": text(c), "x1": 0, "x2": 0, "inside": inside[-1]}
+        expect(f"{where} {label}", {**test, "x1": 0, "x2": 0}, due)
+        same(f"{where} {label}.x1", test["x1"], x1)
+        same(f"{where} {label}.x2", test["x2"], x2)
+    failures = [] if all(inside) else ["not an equilibrium"]
+    if all(inside) and claim["claimed_type"] != 1:
+        failures.append("wrong type")
+    if not (all(inside) and squeezing):
+        if "interval" in w:
+            raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
+        return failures
+    candidates = []
+    for here, there in ((0, 1), (1, 0)):
+        index = (m, k)[there]
+        back = poly.d(index - 1)
+        for end in ends[here]:
+            for u in ((-back[0], -back[1]), poly.d(index)):
+                candidates.append(ray_distance2(end, corners[there], u))
+    best = 0
+    recorded = w["interval"]["candidates"]
+    expect(f"{where} interval.candidates", len(recorded), len(candidates))
+    for number, value in enumerate(candidates):
+        same(f"{where} interval.candidates[{number}]", recorded[number], value)
+        best = number if (value - candidates[best]).sign() < 0 else best
+    lo2, hi2 = rdot(vector, vector), candidates[best]
+    expect(f"{where} interval.attained_by", w["interval"]["attained_by"], best)
+    same(f"{where} interval.lo2", w["interval"]["lo2"], lo2)
+    same(f"{where} interval.hi2", w["interval"]["hi2"], hi2)
+    if "opening" in w:
+        lo, hi = q(w["opening"][0]), q(w["opening"][1])
+        fits = (lo * lo - lo2).sign() >= 0 and (hi * hi - hi2).sign() <= 0
+        if not (0 <= lo <= hi and fits):
+            failures.append("opening outside the interval")
+    return failures
+
+
 def check_claim(
     poly: Polygon, claim: dict[str, Any], tol2: Fraction, space: FreeSpace | None = None
 ) -> None:
@@ -426,6 +705,17 @@ def check_claim(
     where = f"claim {claim['index']}"
     failures: list[str] = []
     features: list[Feature] | None = None
+    radius = q(claim.get("radius", "0"))
+    if radius != 0:
+        if radius < 0 or "question" in claim or "witnesses" not in claim:
+            failures.append("a disc claim without witnesses")
+        else:
+            failures += check_disc(poly, claim, radius, tol2)
+        verdict = "fails" if failures or claim["reasons"] else "holds"
+        expect(f"{where} verdict", claim["verdict"], verdict)
+        if failures and not claim["reasons"]:
+            raise VerificationError(f"{where}: fails ({failures[0]}) but records no reason")
+        return
     if "matches" in claim:
         matched = check_matches(poly, claim, tol2)
         features = matched if len(matched) == 2 else None

@@ -218,12 +218,14 @@ def test_verifier_is_independent() -> None:
         "sys",
         "collections",
         "fractions",
+        "math",
         "typing",
     }
     # "a few hundred lines at most": 440 since it converts numbers beyond 4300 digits
     # itself, 590 since it re-checks cage witnesses (the free-space tiling, the component,
-    # the escape chain); the README states the count
-    assert len(source.splitlines()) <= 590
+    # the escape chain), 880 since it re-checks disc claims with its own square-root
+    # arithmetic; the README states the count
+    assert len(source.splitlines()) <= 880
 
 
 def test_schemas_describe_the_files() -> None:
