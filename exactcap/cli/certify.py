@@ -49,6 +49,12 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         "point-finger claim (free-space triangulation, caged component, escape chain); "
         "needed by claims with 'capture' or 'caged'",
     )
+    certify_parser.add_argument(
+        "--report",
+        metavar="REVIEW.html",
+        help="also write a self-contained review page: the polygon, every claim drawn, its "
+        "verdict and reasons, the certificate's hash and the command that re-verifies it",
+    )
     add_max_vertices_option(certify_parser)
     return certify_parser
 
@@ -66,6 +72,10 @@ def run(arguments: argparse.Namespace) -> int:
 
     refuse_inputs(arguments.output, [arguments.polygon, arguments.grasps], "certificate")
     check_writable_target(arguments.output)
+    if arguments.report is not None:
+        inputs = [arguments.polygon, arguments.grasps, arguments.output]
+        refuse_inputs(arguments.report, inputs, "review document")
+        check_writable_target(arguments.report)
     limits = limits_of(arguments)
     polygon_bytes = read_input(arguments.polygon, limits)
     polygon = polygon_from_bytes(polygon_bytes, arguments.polygon, limits=limits)
@@ -88,6 +98,10 @@ def run(arguments: argparse.Namespace) -> int:
     except InputError as error:
         raise error.at(where) from None
     write_atomically(arguments.output, dumps(certificate))
+    if arguments.report is not None:
+        from exactcap.certificates.review import review_page
+
+        write_atomically(arguments.report, review_page(certificate, arguments.output))
     for entry in certificate["claims"]:
         label = f"claim {entry['index']}" + (f" ({entry['id']})" if entry["id"] else "")
         reasons = "; ".join(entry["reasons"])
