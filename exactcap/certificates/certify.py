@@ -41,7 +41,10 @@ With ``--global`` the certificate also records the free space and, per immobiliz
 point-finger claim, a cage witness of its capture opening ``d+``; a claim may ask
 ``"capture": d`` (``d+ = d``) or ``"caged": c`` (``c < d+``): :mod:`exactcap.certificates.cages`.
 
-All checks are exact (rationals); floats appear only as given in the claims.
+Claims with ``radius > 0`` are disc-finger claims: :mod:`exactcap.certificates.discs`.
+
+All checks are exact (rationals, and square roots for disc fingers); floats appear only as
+given in the claims.
 """
 
 from __future__ import annotations

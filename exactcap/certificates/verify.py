@@ -645,7 +645,10 @@ def check_disc(poly: Polygon, claim: dict[str, Any], r: Fraction, tol2: Fraction
         if not (grown.free(pair[0], corners[number]) and grown.free(corners[number], pair[1])):
             raise VerificationError(f"{where}: a grown piece at corner {number} is nearer than r")
     expect(f"{where} ends", len(w["ends"]), 2)
-    for number, match in enumerate(claim.get("matches", [])):
+    matches = claim.get("matches", [])
+    if matches and [match["vertex"] for match in matches] != [m, k]:
+        raise VerificationError(f"{where}: the fingers are not matched to the two corners")
+    for number, match in enumerate(matches):
         finger = (q(match["finger"][0]), q(match["finger"][1]))
         at = corners[[m, k].index(match["vertex"])]
         gap = (at[0] - finger[0], at[1] - finger[1])

@@ -28,8 +28,9 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
             "Check each claimed grasp in GRASPS.json "
             "(exactcap/certificates/schemas/grasps.schema.json) "
             "exactly: an equilibrium of the claimed type that immobilizes, with the intended "
-            "opening range inside the capturing interval. Writes a certificate with every "
-            "witness; exit status 0 when every claim holds, 1 when any fails."
+            "opening range inside the capturing interval (disc fingers when a claim has a "
+            "radius; the whole polygon's capture opening with --global). Writes a certificate "
+            "with every witness; exit status 0 when every claim holds, 1 when any fails."
         ),
     )
     certify_parser.add_argument("polygon", help="polygon file")

@@ -253,3 +253,16 @@ def test_disc_certificates_match_the_schema() -> None:
     broken["claims"][0]["witnesses"]["corners"][0][0] = [["5", [1]]]  # radicand 1
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(broken, schema)
+
+
+def test_both_fingers_matched_to_one_corner_is_rejected() -> None:
+    """A forger who records the second finger as matched to the first corner (so that the
+    second corner is tied to no finger) is caught even with the hash recomputed."""
+    certificate = disc_certificate(NOTCHED, acceptance_claims("1/10", ["4.2829", "5.29"])[:1])
+    verify(certificate)
+    forged = copy.deepcopy(certificate)
+    matches = forged["claims"][0]["matches"]
+    matches[1] = copy.deepcopy(matches[0])
+    forged["certificate_sha256"] = content_hash(forged)
+    with pytest.raises(VerificationError, match="not matched to the two corners"):
+        verify(forged)
