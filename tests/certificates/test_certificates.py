@@ -226,6 +226,8 @@ def test_verifier_is_independent() -> None:
     # the escape chain), 880 since it re-checks disc claims with its own square-root
     # arithmetic; the README states the count
     assert len(source.splitlines()) <= 880
+    readme = (ROOT / "README.md").read_text()
+    assert f"a single module of {len(source.splitlines())} lines" in readme
 
 
 def test_schemas_describe_the_files() -> None:
