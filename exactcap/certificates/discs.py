@@ -11,11 +11,12 @@ claim holds when it is a type-1 grasp of the claimed kind there and, for an open
 opening lies in the proven interval. A grasp whose interval IV-B does not cover (an arc at a
 finger's corner) fails with the reason "not covered" when an opening is asked.
 
-Witnesses (certificate format 2) are written for type-1 claims at two offset vertices whose
-grown pieces are whole offset edges: each ends at its far vertex's offset vertex (concave)
-or at the start of its arc (convex). Claims outside that scope fail with a reason saying so:
-the verifier re-checks only what it can recompute. Exact values are lists of terms
-``[coefficient, [radicands]]`` (``coefficient * prod sqrt(radicand)``):
+Witnesses (certificate format 2) are written for type-1 claims at two offset vertices, and
+type-2 claims at an offset vertex and an edge's offset (``[{"vertex": m}, {"edge": j}]``, by
+features only), whose grown pieces are whole offset edges: each ends at its far vertex's
+offset vertex (concave) or at the start of its arc (convex). Claims outside that scope fail
+with a reason saying so: the verifier re-checks only what it can recompute. Exact values
+are lists of terms ``[coefficient, [radicands]]`` (``coefficient * prod sqrt(radicand)``):
 
 * ``corners``: the two offset vertices; ``ends``: per corner, the far ends of its pieces
   along the user's edges ``i - 1`` and ``i``;
@@ -23,7 +24,10 @@ the verifier re-checks only what it can recompute. Exact values are lists of ter
   ``x1``, ``x2`` surds);
 * ``interval`` (squeezing): ``lo2 = |c_m c_k|^2``; ``candidates``: for ``(here, there)`` in
   ``(m, k), (k, m)``, each far end of ``here`` against the rays at ``there``'s corner along
-  ``-d_{there-1}`` and ``d_there``; ``hi2`` their least, ``attained_by`` its first index.
+  ``-d_{there-1}`` and ``d_there``; ``hi2`` their least, ``attained_by`` its first index;
+* type 2: ``ends`` also holds the edge's piece, ``tests`` are ``t``, ``extent``, ``side``
+  and ``cone`` (:func:`_type2_witnesses`), the candidates the piece's ends against the
+  corner's rays, then the corner's far ends against the piece's line.
 
 Cost: one disc analysis per radius (``O(n^2)`` pieces, cached), then O(n) per claim.
 """
@@ -86,13 +90,17 @@ class DiscClaims:
         reflex = [c for c in boundary.corners if c.reflex]
         fields: dict[str, Any] = {}
         corners: list[GrownCorner] = []
+        edge = None
         if claim.get("features") is not None:
             by_vertex = {boundary.corner_vertex(c): c for c in reflex}
-            for kind, index in claim["features"]:
+            features = sorted(claim["features"], key=lambda f: f[0] != "vertex")
+            if [kind for kind, _ in features] == ["vertex", "edge"]:
+                edge = features.pop()[1]
+            for kind, index in features:
                 if kind != "vertex" or index not in by_vertex:
                     return fields, [
                         f"{kind} {index} names no offset vertex of the grown boundary: disc "
-                        "claims by features name two concave vertices"
+                        "claims by features name two concave vertices, or one and an edge"
                     ]
                 corners.append(by_vertex[index])
         else:
@@ -115,7 +123,7 @@ class DiscClaims:
                 matches.append({**record, "d2": surd_terms(d2)})
                 corners.append(corner)
             fields["matches"] = matches
-        return self._judge(analysis, claim, corners, fields)
+        return self._judge(analysis, claim, corners, fields, edge)
 
     def _judge(
         self,
@@ -123,28 +131,29 @@ class DiscClaims:
         claim: dict[str, Any],
         corners: Sequence[GrownCorner],
         fields: dict[str, Any],
+        edge: int | None = None,
     ) -> tuple[dict[str, Any], list[str]]:
-        first, second = (c.index for c in corners)
+        boundary = analysis.boundary
+        if edge is None:
+            first, second = (c.index for c in corners)
+            found, seconds = 1, {second}
+        else:
+            first, found, second = corners[0].index, 2, -1
+            seconds = {i for i in range(len(boundary.pieces)) if _offset_of(analysis, i) == edge}
+        matching = [g for g in analysis.grasps if g.type == found and g.kind == claim["kind"]]
         grasp = next(
-            (
-                g
-                for g in analysis.grasps
-                if g.type == 1
-                and g.kind == claim["kind"]
-                and {g.first, g.second} == {first, second}
-            ),
-            None,
+            (g for g in matching if _same_place(g.first, g.second, first, second, seconds)), None
         )
         failures = []
         if first == second:
             failures.append("the two fingers are at the same corner")
         elif grasp is None:
             failures.append(
-                f"not a {claim['kind']} type-1 grasp of the grown boundary (radius "
-                f"{format_rational(claim['radius'])}) at these corners"
+                f"not a {claim['kind']} type-{found} grasp of the grown boundary (radius "
+                f"{format_rational(claim['radius'])}) at these features"
             )
-        elif claim["type"] != 1:
-            failures.append(f"a type-1 grasp, not type {claim['type']}")
+        elif claim["type"] != found:
+            failures.append(f"a type-{found} grasp, not type {claim['type']}")
         elif claim.get("opening") is not None and grasp.interval is None:
             failures.append(
                 "the opening is not covered: an arc meets a finger's corner, where the paper's "
@@ -168,8 +177,10 @@ class DiscClaims:
                 )
             return fields, failures
         fields["features"] = [{"vertex": v} for v in vertices]
+        if edge is not None:
+            fields["features"].append({"edge": edge})
         witnesses = _witnesses(
-            self, analysis, claim, corners, [v for v in vertices if v is not None]
+            self, analysis, claim, corners, [v for v in vertices if v is not None], edge
         )
         if witnesses is None:
             if not failures:
@@ -210,9 +221,10 @@ def _witnesses(
     claim: dict[str, Any],
     corners: Sequence[GrownCorner],
     vertices: Sequence[int],
+    edge: int | None = None,
 ) -> dict[str, Any] | None:
-    """The witnesses of a claim at two offset vertices (module docstring), or None when a
-    grown piece there is not a whole offset edge."""
+    """The witnesses of a claim at two offset vertices, or one and an edge's offset (module
+    docstring), or None when a grown piece there is not a whole offset edge."""
     boundary = analysis.boundary
     tower = boundary.tower
     r = claim["radius"]
@@ -238,21 +250,27 @@ def _witnesses(
         if not any(_equal(before, x) and _equal(after, y) for x, y in actual):
             return None
         ends.append([before, after])
+    if edge is not None:
+        start, stop = far_end(edge, edge), far_end(edge, edge + 1)
+        own = [i for i in range(len(boundary.pieces)) if _offset_of(analysis, i) == edge]
+        if start is None or stop is None or len(own) != 1:
+            return None
+        piece = boundary.pieces[own[0]]
+        actual = [(piece.start, piece.end), (piece.end, piece.start)]
+        if not any(_equal(start, x) and _equal(stop, y) for x, y in actual):
+            return None
+        return _type2_witnesses(
+            frame, claim, corners[0].point, ends, vertices[0], edge, (start, stop)
+        )
     points = [c.point for c in corners]
     vector = (points[1][0] - points[0][0], points[1][1] - points[0][1])
     minus = (-vector[0], -vector[1])
     squeezing = claim["kind"] == "squeezing"
-    tests = {}
     at_first, at_second = (vector, minus) if squeezing else (minus, vector)
-    for label, i, w in (
-        ("cone_first", vertices[0], at_first),
-        ("cone_second", vertices[1], at_second),
-    ):
-        a, b = frame.nu(i - 1), frame.nu(i)
-        c = a[0] * b[1] - a[1] * b[0]
-        x1, x2 = w[0] * b[1] - w[1] * b[0], a[0] * w[1] - a[1] * w[0]
-        tests[label] = {"vertex": i, "c": format_rational(c), "x1": surd_terms(x1),
-                        "x2": surd_terms(x2), "inside": x1 * c > 0 and x2 * c > 0}  # fmt: skip
+    tests = {
+        "cone_first": _cone(frame, vertices[0], at_first),
+        "cone_second": _cone(frame, vertices[1], at_second),
+    }
     witnesses: dict[str, Any] = {
         "type": 1,
         "corners": [[surd_terms(x), surd_terms(y)] for x, y in points],
@@ -273,18 +291,95 @@ def _witnesses(
                     else:
                         cross = u[0] * off[1] - u[1] * off[0]
                         candidates.append(cross * cross / (u[0] * u[0] + u[1] * u[1]))
-        best = 0
-        for number, value in enumerate(candidates):
-            if value < candidates[best]:
-                best = number
         lo2 = vector[0] * vector[0] + vector[1] * vector[1]
-        witnesses["interval"] = {
-            "lo2": surd_terms(lo2),
-            "hi2": surd_terms(candidates[best]),
-            "attained_by": best,
-            "candidates": [surd_terms(value) for value in candidates],
-        }
-        witnesses["_values"] = (lo2, candidates[best])
+        _interval(witnesses, lo2, candidates)
+    return witnesses
+
+
+def _same_place(a: int, b: int, first: int, second: int, seconds: set[int]) -> bool:
+    """Whether a grasp at grown features ``a, b`` is the claim's: the two corners in either
+    order (type 1, ``seconds = {second}``), or the corner and a piece of the edge (type 2)."""
+    return {a, b} == {first, second} or (a == first and b in seconds and second < 0)
+
+
+def _offset_of(analysis: DiscAnalysis, index: int) -> int | None:
+    """The user edge whose offset grown piece ``index`` is (None for an arc)."""
+    kind, source = analysis.boundary.piece_key(index)
+    return source if kind == "edge" else None
+
+
+def _cone(frame: DiscClaims, i: int, w: Point) -> dict[str, Any]:
+    """The cone test of ``certify.py`` at vertex ``i`` for a surd direction ``w``."""
+    a, b = frame.nu(i - 1), frame.nu(i)
+    c = a[0] * b[1] - a[1] * b[0]
+    x1, x2 = w[0] * b[1] - w[1] * b[0], a[0] * w[1] - a[1] * w[0]
+    return {"vertex": i, "c": format_rational(c), "x1": surd_terms(x1),
+            "x2": surd_terms(x2), "inside": x1 * c > 0 and x2 * c > 0}  # fmt: skip
+
+
+def _interval(witnesses: dict[str, Any], lo2: Value, candidates: list[Value]) -> None:
+    best = 0
+    for number, value in enumerate(candidates):
+        if value < candidates[best]:
+            best = number
+    witnesses["interval"] = {
+        "lo2": surd_terms(lo2),
+        "hi2": surd_terms(candidates[best]),
+        "attained_by": best,
+        "candidates": [surd_terms(value) for value in candidates],
+    }
+    witnesses["_values"] = (lo2, candidates[best])
+
+
+def _type2_witnesses(
+    frame: DiscClaims,
+    claim: dict[str, Any],
+    corner: Point,
+    ends: list[list[Point]],
+    m: int,
+    j: int,
+    piece: tuple[Point, Point],
+) -> dict[str, Any]:
+    """Type 2, the corner at vertex ``m`` and the offset of edge ``j``: ``t``, ``extent``,
+    ``side`` and the cone at ``m`` for ``-nu_j`` (``0 < t < extent``, ``side > 0``), then the
+    candidates: the piece's ends against the corner's rays, the corner's ends against the line."""
+    start, stop = piece
+    d, nu = frame.d(j), frame.nu(j)
+    offset = (corner[0] - start[0], corner[1] - start[1])
+    t = offset[0] * d[0] + offset[1] * d[1]
+    extent = (stop[0] - start[0]) * d[0] + (stop[1] - start[1]) * d[1]
+    side = (d[0] * offset[1] - d[1] * offset[0]) * frame.s
+    cone = _cone(frame, m, (-nu[0], -nu[1]))
+    tests = {
+        "t": surd_terms(t),
+        "extent": surd_terms(extent),
+        "side": surd_terms(side),
+        "cone": cone,
+    }
+    witnesses: dict[str, Any] = {
+        "type": 2,
+        "corners": [[surd_terms(corner[0]), surd_terms(corner[1])]],
+        "ends": [
+            [[surd_terms(x), surd_terms(y)] for x, y in pair] for pair in (*ends, [start, stop])
+        ],
+        "tests": tests,
+    }
+    if cone["inside"] and 0 < t < extent and side > 0 and claim["kind"] == "squeezing":
+        candidates: list[Value] = []
+        back, ahead = frame.d(m - 1), frame.d(m)
+        length2 = d[0] * d[0] + d[1] * d[1]
+        for end in (start, stop):
+            for u in ((-back[0], -back[1]), ahead):
+                off = (end[0] - corner[0], end[1] - corner[1])
+                if off[0] * u[0] + off[1] * u[1] <= 0:
+                    candidates.append(off[0] * off[0] + off[1] * off[1])
+                else:
+                    cross = u[0] * off[1] - u[1] * off[0]
+                    candidates.append(cross * cross / (u[0] * u[0] + u[1] * u[1]))
+        for end in ends[0]:
+            across = d[0] * (end[1] - start[1]) - d[1] * (end[0] - start[0])
+            candidates.append(across * across / length2)
+        _interval(witnesses, side * side / length2, candidates)
     return witnesses
 
 

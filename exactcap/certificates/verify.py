@@ -629,67 +629,83 @@ def ray_distance2(end: Any, apex: Any, u: Point) -> Root:
     return rcross(u, off) * rcross(u, off) / dot(u, u)
 
 
+def disc_cone(poly: Polygon, where: str, test: dict[str, Any], vertex: int, w: Any) -> bool:
+    """A cone test of ``certify.py`` with a surd direction, compared with the record."""
+    a, b = poly.nu(vertex - 1), poly.nu(vertex)
+    c, x1, x2 = cross(a, b), rcross(w, b), rcross(a, w)
+    inside = (x1 * c).sign() > 0 and (x2 * c).sign() > 0
+    due = {"vertex": vertex, "c": text(c), "x1": 0, "x2": 0, "inside": inside}
+    expect(where, {**test, "x1": 0, "x2": 0}, due)
+    same(f"{where}.x1", test["x1"], x1)
+    same(f"{where}.x2", test["x2"], x2)
+    return inside
+
+
 def check_disc(poly: Polygon, claim: dict[str, Any], r: Fraction, tol2: Fraction) -> list[str]:
-    """Re-check a disc-finger type-1 claim at the offset vertices of two concave vertices
+    """Re-check a disc-finger claim at the offset vertex of concave vertex ``m`` and the
+    offset vertex of concave vertex ``k`` (type 1) or the offset of edge ``j`` (type 2)
     (``exactcap/certificates/discs.py``); returns the failures."""
     where, grown, w = f"claim {claim['index']}", Grown(poly, r), claim["witnesses"]
     (k1, m), (k2, k) = [next(iter(f.items())) for f in claim["features"]]
-    if (k1, k2) != ("vertex", "vertex") or m == k or not (poly.concave(m) and poly.concave(k)):
+    pair = k2 == "edge"
+    if k1 != "vertex" or not poly.concave(m) or m == k or (pair and k in (m, (m - 1) % poly.n)):
+        raise VerificationError(f"{where}: disc witnesses need a concave vertex and another")
+    if not pair and (k2 != "vertex" or not poly.concave(k)):
         raise VerificationError(f"{where}: disc witnesses need two distinct concave vertices")
-    expect(f"{where} type", w["type"], 1)
-    corners = [grown.corner(m), grown.corner(k)]
-    ends = [[grown.end(i - 1, i - 1), grown.end(i, i + 1)] for i in (m, k)]
+    expect(f"{where} type", w["type"], 2 if pair else 1)
+    corners = [grown.corner(m)] if pair else [grown.corner(m), grown.corner(k)]
+    ends = [[grown.end(i - 1, i - 1), grown.end(i, i + 1)] for i in (m, k)[: len(corners)]]
+    if pair:
+        ends.append([grown.end(k, k), grown.end(k, k + 1)])  # the piece along edge k
     same_points(f"{where} corners", w["corners"], corners)
-    for number, pair in enumerate(ends):
-        same_points(f"{where} ends[{number}]", w["ends"][number], pair)
-        if not (grown.free(pair[0], corners[number]) and grown.free(corners[number], pair[1])):
-            raise VerificationError(f"{where}: a grown piece at corner {number} is nearer than r")
     expect(f"{where} ends", len(w["ends"]), 2)
+    for number, (before, after) in enumerate(ends):
+        same_points(f"{where} ends[{number}]", w["ends"][number], [before, after])
+        segments = [(before, after)] if number == len(corners) else []
+        segments = segments or [(before, corners[number]), (corners[number], after)]
+        if not all(grown.free(p, e) for p, e in segments):
+            raise VerificationError(f"{where}: a grown piece ({number}) comes nearer than r")
     matches = claim.get("matches", [])
     if matches and [match["vertex"] for match in matches] != [m, k]:
         raise VerificationError(f"{where}: the fingers are not matched to the two corners")
     for number, match in enumerate(matches):
         finger = (q(match["finger"][0]), q(match["finger"][1]))
-        at = corners[[m, k].index(match["vertex"])]
+        at = corners[number]
         gap = (at[0] - finger[0], at[1] - finger[1])
         same(f"{where} finger {number} d2", match["d2"], rdot(gap, gap))
         if (rdot(gap, gap) - tol2).sign() > 0:
             raise VerificationError(f"{where}: finger {number} is not within tolerance")
-    vector = (corners[1][0] - corners[0][0], corners[1][1] - corners[0][1])
-    minus = (-vector[0], -vector[1])
     squeezing = claim["kind"] == "squeezing"
-    at_m, at_k = (vector, minus) if squeezing else (minus, vector)
-    inside: list[bool] = []
-    for label, vertex, direction in (("cone_first", m, at_m), ("cone_second", k, at_k)):
-        a, b = poly.nu(vertex - 1), poly.nu(vertex)
-        c, x1, x2 = cross(a, b), rcross(direction, b), rcross(a, direction)
-        test = w["tests"][label]
-        inside.append((x1 * c).sign() > 0 and (x2 * c).sign() > 0)
-        due = {"vertex": vertex, "c": text(c), "x1": 0, "x2": 0, "inside": inside[-1]}
-        expect(f"{where} {label}", {**test, "x1": 0, "x2": 0}, due)
-        same(f"{where} {label}.x1", test["x1"], x1)
-        same(f"{where} {label}.x2", test["x2"], x2)
-    failures = [] if all(inside) else ["not an equilibrium"]
-    if all(inside) and claim["claimed_type"] != 1:
+    if pair:
+        inside, lo2, candidates = disc_type2(poly, where, w, corners[0], ends, (m, k))
+    else:
+        vector = (corners[1][0] - corners[0][0], corners[1][1] - corners[0][1])
+        minus = (-vector[0], -vector[1])
+        at_m, at_k = (vector, minus) if squeezing else (minus, vector)
+        inside = disc_cone(poly, f"{where} cone_first", w["tests"]["cone_first"], m, at_m)
+        inside &= disc_cone(poly, f"{where} cone_second", w["tests"]["cone_second"], k, at_k)
+        lo2, candidates = rdot(vector, vector), []
+        for here, there in ((0, 1), (1, 0)):
+            index = (m, k)[there]
+            back = poly.d(index - 1)
+            for end in ends[here]:
+                for u in ((-back[0], -back[1]), poly.d(index)):
+                    candidates.append(ray_distance2(end, corners[there], u))
+    equilibrium = inside and (squeezing or not pair)
+    failures = [] if equilibrium else ["not an equilibrium"]
+    if equilibrium and claim["claimed_type"] != w["type"]:
         failures.append("wrong type")
-    if not (all(inside) and squeezing):
+    if not (equilibrium and squeezing):
         if "interval" in w:
             raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
         return failures
-    candidates = []
-    for here, there in ((0, 1), (1, 0)):
-        index = (m, k)[there]
-        back = poly.d(index - 1)
-        for end in ends[here]:
-            for u in ((-back[0], -back[1]), poly.d(index)):
-                candidates.append(ray_distance2(end, corners[there], u))
     best = 0
     recorded = w["interval"]["candidates"]
     expect(f"{where} interval.candidates", len(recorded), len(candidates))
     for number, value in enumerate(candidates):
         same(f"{where} interval.candidates[{number}]", recorded[number], value)
         best = number if (value - candidates[best]).sign() < 0 else best
-    lo2, hi2 = rdot(vector, vector), candidates[best]
+    hi2 = candidates[best]
     expect(f"{where} interval.attained_by", w["interval"]["attained_by"], best)
     same(f"{where} interval.lo2", w["interval"]["lo2"], lo2)
     same(f"{where} interval.hi2", w["interval"]["hi2"], hi2)
@@ -699,6 +715,33 @@ def check_disc(poly: Polygon, claim: dict[str, Any], r: Fraction, tol2: Fraction
         if not (0 <= lo <= hi and fits):
             failures.append("opening outside the interval")
     return failures
+
+
+def disc_type2(
+    poly: Polygon, where: str, w: dict[str, Any], corner: Any, ends: Any, mj: tuple[int, int]
+) -> tuple[bool, Root, list[Root]]:
+    """The type-2 tests (the foot of the corner strictly inside the offset piece of edge
+    ``j``, the corner on its inner side, ``-nu_j`` inside the cone) and the IV-B candidates:
+    the piece's ends against the corner's rays, the corner's far ends against the line."""
+    (m, j), d = mj, poly.d(mj[1])
+    start, stop = ends[-1]
+    offset = (corner[0] - start[0], corner[1] - start[1])
+    t, side = rdot(offset, d), rcross(d, offset) * poly.s
+    extent = rdot((stop[0] - start[0], stop[1] - start[1]), d)
+    for key, value in (("t", t), ("extent", extent), ("side", side)):
+        same(f"{where} tests.{key}", w["tests"][key], value)
+    nu = poly.nu(j)
+    cone = disc_cone(poly, f"{where} tests.cone", w["tests"]["cone"], m, (-nu[0], -nu[1]))
+    inside = t.sign() > 0 and (t - extent).sign() < 0 and side.sign() > 0 and cone
+    candidates = []
+    back = poly.d(m - 1)
+    for end in (start, stop):
+        for u in ((-back[0], -back[1]), poly.d(m)):
+            candidates.append(ray_distance2(end, corner, u))
+    for end in ends[0]:
+        across = rcross(d, (end[0] - start[0], end[1] - start[1]))
+        candidates.append(across * across / dot(d, d))
+    return inside, side * side / dot(d, d), candidates
 
 
 def check_claim(

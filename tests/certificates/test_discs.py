@@ -34,6 +34,7 @@ from exactcap.verify import VerificationError, verify
 from tests.certificates.test_certificates import leaves, mutations, set_leaf
 
 NOTCHED = [(0, 0), (4, 0), (5, 1), (6, 0), (10, 0), (10, 6), (6, 6), (5, 5), (4, 6), (0, 6)]
+LAMBDA = [(0, 0), (4, 0), (5, 1), (6, 0), (10, 0), (10, 6), (0, 6)]
 ROOT2 = math.sqrt(2)
 
 
@@ -155,13 +156,19 @@ def test_root_sign_of_hidden_zeros() -> None:
 
 
 def type1_claims(polygon: Polygon, r: Fraction) -> list[dict[str, Any]]:
-    """A features claim for every type-1 grasp of the analysis at two offset vertices."""
+    """A features claim for every grasp of the analysis at two offset vertices (type 1) or
+    an offset vertex and an edge's offset (type 2)."""
     analysis = analyse_disc(polygon, r)
     boundary = analysis.boundary
     by_index = {c.index: c for c in boundary.corners}
     raw = []
     for grasp in analysis.grasps:
-        if grasp.type != 1:
+        if grasp.type == 2:
+            vertex = boundary.corner_vertex(by_index[grasp.first])
+            kind, edge = boundary.piece_key(grasp.second)
+            if vertex is not None and kind == "edge":
+                raw.append({"type": 2, "radius": str(r),
+                            "features": [{"vertex": vertex}, {"edge": edge}]})  # fmt: skip
             continue
         vertices = [boundary.corner_vertex(by_index[i]) for i in (grasp.first, grasp.second)]
         if None not in vertices:
@@ -190,13 +197,17 @@ def test_verdicts_agree_with_the_disc_analysis(vertices: Any, radius: str) -> No
             extra.append({"type": 1, "radius": radius, "features": [{"vertex": a}, {"vertex": b}]})
     certificate = disc_certificate(polygon, found + extra)
     verify(certificate)
-    known = {(c["kind"], tuple(f["vertex"] for f in c["features"])) for c in found}
+    known = {(c.get("kind", "squeezing"), _places(c)) for c in found}
     for claim, entry in zip(found + extra, certificate["claims"], strict=True):
-        key = (claim.get("kind", "squeezing"), tuple(f["vertex"] for f in claim["features"]))
+        key = (claim.get("kind", "squeezing"), _places(claim))
         if claim in found:
             assert entry["verdict"] == "holds" or "cut by another part" in entry["reasons"][0]
         elif key not in known and (key[0], key[1][::-1]) not in known:
             assert entry["verdict"] == "fails"
+
+
+def _places(claim: dict[str, Any]) -> tuple[tuple[str, int], ...]:
+    return tuple(next(iter(f.items())) for f in claim["features"])
 
 
 def _concave(vertices: Any, i: int) -> bool:
@@ -216,6 +227,9 @@ def test_every_disc_mutation_is_rejected() -> None:
     index, a flag)."""
     certificates = [  # one claim each: a mutation re-checks only the claim it changes
         disc_certificate(NOTCHED, acceptance_claims("1/10", ["4.2829", "5.29"])[:1]),
+        disc_certificate(LAMBDA, [
+            {"type": 2, "radius": "1/10", "features": [{"vertex": 2}, {"edge": 5}],
+             "opening": ["5.25", "6.1"]}]),
         disc_certificate([NOTCHED[0], *NOTCHED[:0:-1]], [
             {"type": 1, "radius": "1/4", "features": [{"vertex": 8}, {"vertex": 3}],
              "opening": ["4.5", "5"]}]),
@@ -266,3 +280,25 @@ def test_both_fingers_matched_to_one_corner_is_rejected() -> None:
     forged["certificate_sha256"] = content_hash(forged)
     with pytest.raises(VerificationError, match="not matched to the two corners"):
         verify(forged)
+
+
+def test_type_two_at_the_lambda_notch() -> None:
+    """Lambda notch at r = 1/10: the corner (5, 1 - sqrt(2)/10) and the offset of the top
+    edge 5, the line y = 61/10: the foot is (5, 61/10), ``|mn| = 51/10 + sqrt(2)/10``; the
+    far end of edge 1's offset, (4 + sqrt(2)/20, -sqrt(2)/20), is 61/10 + sqrt(2)/20 from
+    that line, the least candidate: D* = 61/10 + sqrt(2)/20 = 6.17..."""
+    raw = [
+        {"type": 2, "radius": "1/10", "features": [{"edge": 5}, {"vertex": 2}],
+         "opening": ["5.25", "6.1"]},
+        {"type": 2, "radius": "1/10", "features": [{"vertex": 2}, {"edge": 5}],
+         "opening": ["5.2", "6.1"]},
+        {"type": 2, "radius": "1/10", "features": [{"vertex": 2}, {"edge": 4}]},
+    ]  # fmt: skip
+    certificate = disc_certificate(LAMBDA, raw)
+    verify(certificate)
+    first, low, wrong = certificate["claims"]
+    assert first["verdict"] == "holds" and first["features"] == [{"vertex": 2}, {"edge": 5}]
+    hi = Root(Fraction(61, 10)) + Root({(2,): Fraction(1, 20)})
+    assert (value(first["witnesses"]["interval"]["hi2"]) - hi * hi).sign() == 0
+    assert "starts below |mn| = 51/10 + sqrt(2)/10" in low["reasons"][0]
+    assert wrong["verdict"] == "fails" and "type-2 grasp" in wrong["reasons"][0]
