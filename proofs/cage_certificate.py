@@ -48,6 +48,15 @@ E. *Escapes at d+.* The recorded chain starts at ``g``'s piece (``f(g) <= d+^2``
    ``f = 0``). A chain of connected sets, each meeting the next, is connected: ``g`` and the
    diagonal are in one component of ``S_{d+}``.
 
+F. *Convergence.* The sweep's convergence opening is the least ``c`` at which the grasp's
+   class meets a class whose minimum is below ``c`` (:mod:`exactcap.cages.merge_tree`). With
+   the recorded component ``K`` at ``c`` (leaving links ``>= c^2``), D's argument shows every
+   class that joins the grasp's below ``c`` lies in ``K``; the verifier's own Kruskal sweep over
+   the links inside ``K``, level by level (links of one level together), finds none whose
+   minimum (the least distance of its pieces' two triangles, C) is below the joining level;
+   and a chain of links ``<= c^2`` from the grasp's piece to a piece outside ``K`` (so, by D,
+   in another class below ``c``) whose minimum is below ``c^2`` shows the meeting at ``c``.
+
 D for every ``c < d+`` and E at ``d+`` pin ``d+`` exactly; a ``caged`` question ``c`` holds
 iff ``c^2 < d+^2``, a ``capture`` question ``d`` iff ``d^2 = d+^2``. This is the sweep's own
 completeness argument (step 3 of :mod:`exactcap.cages.capture`) read the other way: there,

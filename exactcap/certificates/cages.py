@@ -40,7 +40,7 @@ from typing import Any
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.cages.capture import FreeSpaceCover, GraspSink, grasp_sinks, sweep_cover
 from exactcap.cages.merge_tree import Ratio
-from exactcap.errors import InputError
+from exactcap.errors import InputError, InvariantError
 from exactcap.geometry.polygon import Polygon
 
 __all__ = ["CageWitnesses", "judge", "parse_question"]
@@ -111,14 +111,31 @@ class CageWitnesses:
         }
         return end, record
 
-    def witness(self, features: Sequence[Feature]) -> dict[str, Any]:
+    def witness(self, features: Sequence[Feature], convergence: bool = False) -> dict[str, Any]:
         """The cage witness of a vertex-vertex or vertex-edge grasp (user indices, vertex
-        first) that is an immobilizing squeezing grasp (the caller has checked)."""
+        first) that is an immobilizing squeezing grasp (the caller has checked); with
+        ``convergence``, also the witness of its convergence opening (``"convergence"``)."""
         cover, m = self.cover, self.cover.size
         sink = self._sink(features)
         start = cover.sink_piece(sink)
         (opening,) = sweep_cover(self.ring, cover, [sink])
-        d2 = opening.capture.squared
+        out = {
+            "piece": _pair(start, m),
+            "fingers": [
+                [format_rational(c) for c in self.ring.user_point(*point)]
+                for point in (sink.first, sink.second)
+            ],
+            **self._level(start, opening.capture.squared, capture=True),
+        }
+        if convergence:
+            out["convergence"] = self._level(start, opening.convergence.squared, capture=False)
+        return out
+
+    def _level(self, start: int, d2: Fraction, capture: bool) -> dict[str, Any]:
+        """The component below ``d2`` with its leaving links, and the chain at ``d2``: to
+        touching triangles (``capture``), else to a piece outside the component whose
+        minimum is below ``d2`` (another basin)."""
+        cover, m = self.cover, self.cover.size
         frame_d2 = d2 * self.ring.frame.scale**2
 
         def below(link: int, strict: bool) -> bool:
@@ -133,16 +150,19 @@ class CageWitnesses:
                 if end not in component:
                     leaving.append(record)
         leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
+        values = cover.node_values
+
+        def target(piece: int) -> bool:
+            num, den = values[piece]
+            return num == 0 if capture else piece not in component and num < frame_d2 * den
+
         return {
-            "piece": _pair(start, m),
-            "fingers": [
-                [format_rational(c) for c in self.ring.user_point(*point)]
-                for point in (sink.first, sink.second)
-            ],
             "d2": format_rational(d2),
             "component": [_pair(p, m) for p in sorted(component)],
             "leaving": leaving,
-            "escape": self._escape(start, lambda link: below(link, False)),
+            ("escape" if capture else "meet"): self._chain(
+                start, lambda link: below(link, False), target
+            ),
         }
 
     def _reach(self, start: int, usable: Any) -> set[int]:
@@ -157,14 +177,13 @@ class CageWitnesses:
                     queue.append(end)
         return seen
 
-    def _escape(self, start: int, usable: Any) -> list[dict[str, Any]]:
-        """A shortest chain of usable links from ``start`` to a piece of touching triangles."""
-        values = self.cover.node_values
+    def _chain(self, start: int, usable: Any, target: Any) -> list[dict[str, Any]]:
+        """A shortest chain of usable links from ``start`` to a target piece."""
         parent: dict[int, tuple[int, dict[str, Any]] | None] = {start: None}
         queue = deque([start])
         while queue:
             piece = queue.popleft()
-            if values[piece][0] == 0:
+            if target(piece):
                 chain = []
                 while parent[piece] is not None:
                     previous, record = parent[piece]  # type: ignore[misc]
@@ -176,7 +195,7 @@ class CageWitnesses:
                 if end not in parent and usable(link):
                     parent[end] = (piece, record)
                     queue.append(end)
-        raise AssertionError("the sweep's escape level admits no chain to the diagonal")
+        raise InvariantError("the sweep's level admits no chain to its target")
 
 
 def _pair(piece: int, m: int) -> list[int]:
@@ -184,13 +203,15 @@ def _pair(piece: int, m: int) -> list[int]:
 
 
 def parse_question(raw: dict[str, Any], where: str, exact: Any) -> dict[str, Fraction] | None:
-    """A claim's cage question: ``{"capture": d}`` (``d+`` is exactly ``d``) or ``{"caged": c}``
-    (the part cannot escape at opening ``c``, that is ``c < d+``); at most one, ``>= 0``."""
-    asked = [key for key in ("capture", "caged") if raw.get(key) is not None]
+    """A claim's cage question: ``{"capture": d}`` (``d+`` is exactly ``d``), ``{"caged": c}``
+    (the part cannot escape at opening ``c``, that is ``c < d+``) or ``{"converges": c}``
+    (squeezing from opening ``c`` ends in this grasp: ``c`` below the convergence opening);
+    at most one, ``>= 0``."""
+    asked = [key for key in ("capture", "caged", "converges") if raw.get(key) is not None]
     if not asked:
         return None
     if len(asked) > 1:
-        raise InputError(f"{where}: give at most one of 'capture' and 'caged'")
+        raise InputError(f"{where}: give at most one of 'capture', 'caged' and 'converges'")
     value = exact(raw[asked[0]], f"{where}: {asked[0]}")
     if value < 0:
         raise InputError(f"{where}: '{asked[0]}' must not be negative")
@@ -218,4 +239,12 @@ def judge(question: dict[str, Fraction], witness: dict[str, Any]) -> list[str]:
             f"not caged at {format_rational(value)}: the part can escape at d+ = {plus} "
             f"(opening^2 = {format_rational(value * value)} >= {format_rational(d2)})"
         ]
+    if key == "converges":
+        c2 = Fraction(witness["convergence"]["d2"])
+        if value * value >= c2:
+            return [
+                f"squeezing from {format_rational(value)} may end elsewhere: the grasp's basin "
+                f"meets another at {opening_text(c2)} (opening^2 = "
+                f"{format_rational(value * value)} >= {format_rational(c2)})"
+            ]
     return []

@@ -287,7 +287,8 @@ def _witnesses(
         checks.append("an opening range needs a squeezing grasp of type 1 or 2")
     cage_grasp = equilibrium and squeezing and actual_type in (1, 2) and claim["radius"] == 0
     if cages is not None and cage_grasp:
-        witnesses["cage"] = cages.witness(features)
+        question = claim.get("question") or {}
+        witnesses["cage"] = cages.witness(features, convergence="converges" in question)
         if claim.get("question") is not None:
             checks += judge(claim["question"], witnesses["cage"])
     elif claim.get("question") is not None and not checks:
@@ -400,7 +401,7 @@ def certify(
     geometry = _Geometry(polygon)
     asking = [c["index"] for c in claims if c.get("question") is not None]
     if asking and not cages:
-        raise InputError(f"grasp {asking[0]}: 'capture' and 'caged' need --global")
+        raise InputError(f"grasp {asking[0]}: 'capture', 'caged' and 'converges' need --global")
     cage_witnesses = CageWitnesses(polygon) if cages else None
     tol2 = (
         tolerance**2 if tolerance is not None else Fraction(1, 10**18) * _bbox_diagonal2(geometry.v)

@@ -74,7 +74,7 @@ def parse_claims(document: Any) -> tuple[list[dict[str, Any]], Fraction | None]:
             raise InputError(f"{where}: a claimed grasp is a JSON object")
         allowed = {"id", "type", "kind", "features", "fingers", "opening", "radius"}
         if form == 2:
-            allowed |= {"capture", "caged"}  # format 2: cage questions
+            allowed |= {"capture", "caged", "converges"}  # format 2: cage questions
         extra = sorted(set(raw) - allowed)
         if extra:
             raise InputError(f"{where}: unknown key {extra[0]!r}")

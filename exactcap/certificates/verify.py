@@ -332,6 +332,12 @@ class FreeSpace:
         return all(cross((e[0] - s[0], e[1] - s[1]), (x[0] - s[0], x[1] - s[1])) >= 0
                    for s, e in ((a, b), (b, c), (c, a)))  # fmt: skip
 
+    def gap(self, piece: Sequence[int]) -> Fraction:
+        """The least squared distance between the piece's two disjoint triangles."""
+        one, two = ([self.p[v] for v in self.t[t]] for t in piece)
+        pairs = [(x, two) for x in one] + [(y, one) for y in two]
+        return min(segment2(x, c[i - 1], c[i]) for x, c in pairs for i in range(3))
+
     def apart(self, piece: Sequence[int]) -> bool:
         """Whether the piece's two triangles are disjoint (share no vertex)."""
         return not set(self.t[piece[0]]) & set(self.t[piece[1]])
@@ -339,8 +345,9 @@ class FreeSpace:
 
 def check_cage(
     poly: Polygon, space: FreeSpace, where: str, features: list[Feature], cage: dict[str, Any]
-) -> Fraction:
-    """Re-check a cage witness (``exactcap/certificates/cages.py``); returns ``d+^2``."""
+) -> tuple[Fraction, Fraction | None]:
+    """Re-check a cage witness (``exactcap/certificates/cages.py``): the grasp's piece, then
+    the capture level and, if recorded, the convergence level. Returns their squares."""
     (_, m), (kind, j) = features
     first, second = poly.v[m], poly.v[j]
     if kind == "edge":
@@ -349,41 +356,90 @@ def check_cage(
         second = (poly.v[j][0] + t * d[0], poly.v[j][1] + t * d[1])
     fingers = [[text(c) for c in first], [text(c) for c in second]]
     expect(f"{where} fingers", cage["fingers"], fingers)
-    d2, piece = q(cage["d2"]), tuple(cage["piece"])
-    component = {tuple(p) for p in cage["component"]}
+    a, b = piece = tuple(cage["piece"])
+    inside = space.holds(a, first) and space.holds(b, second)
+    if not (inside or (space.holds(b, first) and space.holds(a, second))):
+        raise VerificationError(f"{where}: the grasp is not in its piece")
+    gap = (first[0] - second[0], first[1] - second[1])
+    g2 = dot(gap, gap)
+    d2 = check_level(space, where, piece, cage, "escape", g2)
+    if "convergence" not in cage:
+        return d2, None
+    c2 = check_level(space, f"{where} convergence", piece, cage["convergence"], "meet", g2)
+    return d2, c2
+
+
+def check_level(
+    space: FreeSpace, where: str, piece: Any, level: dict[str, Any], chain: str, g2: Fraction
+) -> Fraction:
+    """A component of pieces of disjoint triangles holding ``piece``, every link leaving it at
+    ``>= d2``, and a chain of links ``<= d2`` from ``piece`` to touching triangles (``escape``)
+    or to a piece outside the component with a minimum below ``d2`` (``meet``, another basin;
+    then no other basin may join the grasp's inside the component below ``d2``)."""
+    d2 = q(level["d2"])
+    component = {tuple(p) for p in level["component"]}
     for i, k in component:
         if not (type(i) is int and type(k) is int and 0 <= i <= k < len(space.t)):
             raise VerificationError(f"{where}: piece {[i, k]} is not two sorted triangles")
         if not space.apart((i, k)):
             raise VerificationError(f"{where}: piece {[i, k]} holds a diagonal configuration")
-    a, b = piece
-    inside = space.holds(a, first) and space.holds(b, second)
-    swapped = space.holds(b, first) and space.holds(a, second)
-    if piece not in component or not (inside or swapped):
-        raise VerificationError(f"{where}: the grasp is not in its piece, or it is not in K")
-    leaving = []
+    if piece not in component or g2 > d2:
+        raise VerificationError(f"{where}: the grasp's piece is not in the component below d2")
+    leaving, inner = [], []
     for i, k in sorted(component):
         for moving, fixed in ((i, k), (k, i)):
             for u, v in ((0, 1), (1, 2), (2, 0)):
                 edge = tuple(sorted((space.t[moving][u], space.t[moving][v])))
                 for other in space.owners[(edge[0], edge[1])]:
-                    if other != moving and tuple(sorted((other, fixed))) not in component:
+                    to = tuple(sorted((other, fixed)))
+                    if other != moving and to not in component:
                         leaving.append(space.link((moving, other), fixed))
+                    elif other != moving:
+                        inner.append((space.level(edge, fixed), (i, k), to))
     leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
-    expect(f"{where} leaving", cage["leaving"], leaving)
+    expect(f"{where} leaving", level["leaving"], leaving)
     if any(q(record["d2"]) < d2 for record in leaving):
-        raise VerificationError(f"{where}: a link leaves the component below d+")
+        raise VerificationError(f"{where}: a link leaves the component below d2")
     at = sorted(piece)
-    for number, step in enumerate(cage["escape"]):
+    for number, step in enumerate(level[chain]):
         moved, fixed = step["moved"], step["fixed"]
-        expect(f"{where} escape[{number}]", step, space.link(moved, fixed))
+        expect(f"{where} {chain}[{number}]", step, space.link(moved, fixed))
         if sorted((moved[0], fixed)) != at or q(step["d2"]) > d2:
-            raise VerificationError(f"{where} escape[{number}]: not from the last piece, or > d+")
+            raise VerificationError(f"{where} {chain}[{number}]: not from the last piece, or > d2")
         at = sorted((moved[1], fixed))
-    gap = (first[0] - second[0], first[1] - second[1])
-    if space.apart(at) or dot(gap, gap) > d2:
-        raise VerificationError(f"{where}: the escape does not reach the diagonal from the grasp")
+    if chain == "escape" and space.apart(at):
+        raise VerificationError(f"{where}: the escape does not reach the diagonal")
+    if chain == "meet":
+        if tuple(at) in component or space.gap(at) >= d2:
+            raise VerificationError(f"{where}: the chain meets no other basin below d2")
+        single_basin(space, where, component, piece, inner, d2)
     return d2
+
+
+def single_basin(
+    space: FreeSpace, where: str, component: set[Any], piece: Any, inner: list[Any], d2: Fraction
+) -> None:
+    """Kruskal inside the component: below ``d2`` the grasp's class never takes in a class
+    whose minimum lies below the level of the links joining them (another basin)."""
+    parent = {p: p for p in component}
+    low = {p: space.gap(p) for p in component}
+
+    def find(p: Any) -> Any:
+        while parent[p] != p:
+            p = parent[p]
+        return p
+
+    for value in sorted({value for value, _, _ in inner if value < d2}):
+        before = {p: find(p) for p in component}
+        lows = {p: low[before[p]] for p in component}
+        for _, a, b in (link for link in inner if link[0] == value):
+            ra, rb = find(a), find(b)
+            if ra != rb:
+                parent[rb], low[ra] = ra, min(low[ra], low[rb])
+        mine = find(piece)
+        for p in component:
+            if find(p) == mine and before[p] != before[piece] and lows[p] < value:
+                raise VerificationError(f"{where}: another basin joins at {text(value)} < d2")
 
 
 def segment2(point: Point, a: Point, b: Point) -> Fraction:
@@ -815,12 +871,16 @@ def check_claim(
             raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
         cage_grasp = equilibrium and kind == "squeezing" and grasp_type in (1, 2)
         if space is not None and cage_grasp and q(claim.get("radius", "0")) == 0:
-            d2 = check_cage(poly, space, f"{where} cage", features, witnesses["cage"])
+            d2, c2 = check_cage(poly, space, f"{where} cage", features, witnesses["cage"])
             for key, value in claim.get("question", {}).items():
                 asked = q(value)
-                if key not in ("capture", "caged") or asked < 0:
+                if key not in ("capture", "caged", "converges") or asked < 0:
                     raise VerificationError(f"{where}: bad question {key!r}")
-                if asked * asked >= d2 if key == "caged" else asked * asked != d2:
+                if key == "converges" and c2 is None:
+                    raise VerificationError(f"{where}: no convergence witness")
+                holds = {"capture": asked * asked == d2, "caged": asked * asked < d2,
+                         "converges": c2 is not None and asked * asked < c2}  # fmt: skip
+                if not holds[key]:
                     failures.append(f"not {key} at {value}")
         elif "cage" in witnesses:
             raise VerificationError(f"{where}: a cage witness is recorded for a grasp with none")

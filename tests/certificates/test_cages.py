@@ -83,7 +83,7 @@ def test_questions_need_global(tmp_path: Path, capsys: pytest.CaptureFixture[str
     out = tmp_path / "c.json"
     code = main(["certify", "examples/notched-rectangle.json", str(CAGE_CLAIMS), "-o", str(out)])
     assert code == 2 and not out.exists()
-    assert "grasp 0: 'capture' and 'caged' need --global" in capsys.readouterr().err
+    assert "grasp 0: 'capture', 'caged' and 'converges' need --global" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
@@ -198,13 +198,13 @@ def test_structural_forgeries_are_rejected() -> None:
     rejected(forged, "does not reach the diagonal")
     forged = copy.deepcopy(base)  # a smaller d+ with the verdicts it would give
     cage_of(forged)["d2"] = "35"
-    rejected(forged, "above d\\+|> d\\+")
+    rejected(forged, "> d2")
     forged = copy.deepcopy(base)  # "caged at 6.01" made to hold: d+^2 raised past 6.01^2
     for claim in forged["claims"][:4]:
         claim["witnesses"]["cage"]["d2"] = "37"
     forged["claims"][2]["verdict"], forged["claims"][2]["reasons"] = "holds", []
     forged["summary"] = {"claims": 5, "hold": 3, "fail": 2}
-    rejected(forged, "leaves the component below d\\+")
+    rejected(forged, "leaves the component below d2")
 
 
 def test_a_component_reaching_the_diagonal_is_rejected() -> None:
@@ -271,6 +271,7 @@ def mutation_certificates() -> list[dict[str, Any]]:
         cage_certificate([NOTCHED[0], *NOTCHED[:0:-1]], {"grasps": [
             {"type": 1, "features": [{"vertex": 8}, {"vertex": 3}], "capture": 6}]}),
         cage_certificate(load_polygon(LAMBDA), lam_claims),
+        cage_certificate(load_polygon(OVERHANG), {"grasps": OVERHANG_CLAIMS[:2]}),
     ]  # fmt: skip
 
 
@@ -298,3 +299,37 @@ def test_every_cage_mutation_is_rejected() -> None:
                 with pytest.raises(VerificationError):
                     verify(rehash(mutated))
     assert total >= 2000, total
+
+
+OVERHANG = ROOT / "examples" / "overhang-notch.json"
+OVERHANG_CLAIMS = [
+    {"type": 2, "features": [{"vertex": 7}, {"edge": 2}], "converges": 17},
+    {"type": 2, "features": [{"vertex": 7}, {"edge": 2}], "converges": "17.03"},
+    {"type": 2, "features": [{"vertex": 7}, {"edge": 2}], "caged": 18},
+]
+
+
+def test_convergence_on_the_overhang_notch() -> None:
+    """The overhang notch: the grasp of vertex (7, 17) and edge 2 (from (1, 1) to (15, 0))
+    cannot escape below sqrt(338), but its basin meets that of the grasp (7, 17)-(7, 0) on
+    edge 0 (17 apart) when the lower finger passes the tip (8, 0) of edge 0: at
+    |(7, 17) - (8, 0)|^2 = 1 + 289 = 290. So squeezing from 17 (289 < 290) ends in the
+    grasp, from 17.03 (290.02...) maybe not; caged at 18 (324 < 338)."""
+    certificate = cage_certificate(load_polygon(OVERHANG), {"grasps": OVERHANG_CLAIMS})
+    verify(certificate)
+    assert [c["verdict"] for c in certificate["claims"]] == ["holds", "fails", "holds"]
+    cage = cage_of(certificate)
+    assert cage["d2"] == "338" and cage["convergence"]["d2"] == "290"
+    assert "meets another at sqrt(290)" in certificate["claims"][1]["reasons"][0]
+    assert "convergence" not in cage_of(certificate, 2)  # only asked questions carry it
+
+
+def test_a_basin_hidden_in_the_component_is_rejected() -> None:
+    """A forger offering the capture component (links below 338) as the convergence one,
+    with the escape as the meeting chain, to claim convergence up to sqrt(338): the grasp of
+    edge 0 (its piece's minimum 289) joins inside it at 290, and the verifier finds it."""
+    certificate = cage_certificate(load_polygon(OVERHANG), {"grasps": OVERHANG_CLAIMS[:1]})
+    cage = cage_of(certificate)
+    cage["convergence"] = {"d2": cage["d2"], "component": cage["component"],
+                           "leaving": cage["leaving"], "meet": cage["escape"]}  # fmt: skip
+    rejected(certificate, "another basin joins at 290 < d2")
