@@ -171,8 +171,14 @@ def _words(entry: dict[str, Any]) -> list[str]:
             f"{len(cage['leaving'])} links leaving it, none below d+^2 = {cage['d2']}); "
             f"at d+ it escapes along {len(cage['escape'])} links (bottleneck in yellow)."
         )
+    if cage and "convergence" in cage:
+        meeting = cage["convergence"]
+        lines.append(
+            f"Squeezing ends in this grasp from any opening below {_root(meeting['d2'])}, where "
+            f"its basin meets another ({len(meeting['meet'])} links)."
+        )
     for key, value in entry.get("question", {}).items():
-        asked = "capture opening d+ =" if key == "capture" else "caged at"
+        asked = {"capture": "capture opening d+ =", "caged": "caged at"}.get(key, "converges from")
         lines.append(f"Question: {asked} {value}.")
     if entry["verdict"] == "holds":
         lines.append("Verdict: the claim holds; every fact above is re-checked by the verifier.")

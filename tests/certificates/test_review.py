@@ -121,3 +121,18 @@ def test_chromium_draws_the_page(tmp_path: Path) -> None:
     assert abs(ratio - 10 / 6) < 0.05, ratio
     colours = {colour for _, colour in image.getcolors(maxcolors=1 << 24) or []}
     assert GREEN in colours and RED in colours
+
+
+def test_convergence_is_said_in_words(tmp_path: Path) -> None:
+    import json
+
+    grasps = tmp_path / "conv.json"
+    claims = [{"type": 2, "features": [{"vertex": 7}, {"edge": 2}], "converges": 17}]
+    grasps.write_text(json.dumps({"grasps": claims}))
+    cert, review = tmp_path / "cert.json", tmp_path / "review.html"
+    overhang = str(EXAMPLES / "overhang-notch.json")
+    assert main(["certify", overhang, str(grasps), "--global", "-o", str(cert),
+                 "--report", str(review)]) == 0  # fmt: skip
+    page = review.read_text()
+    assert "Squeezing ends in this grasp from any opening below sqrt(290)" in page
+    assert "Question: converges from 17." in page
