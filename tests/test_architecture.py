@@ -34,17 +34,20 @@ LAYERS = {
     "discs": 3,
     "cages": 4,
     "robustness": 4,
-    "certificates": 4,
-    "reports": 5,
-    "plotting": 5,
-    "batch": 6,
-    "interop": 6,
-    "glyphs": 6,
-    "cli": 7,
+    "certificates": 5,
+    "reports": 6,
+    "plotting": 6,
+    "batch": 7,
+    "interop": 7,
+    "glyphs": 7,
+    "cli": 8,
 }
 #: Thin re-exports kept for users; they import down, nothing imports them.
 FACADES = {"__init__", "analysis", "fuzz", "strategies", "verify"}
 MAX_MODULE_LINES = 600
+#: The one exception: the certificate verifier stays ONE standard-library-only module a
+#: reviewer reads whole (point, disc and cage witnesses; its own square-root arithmetic).
+LONGER_MODULES = {"exactcap/certificates/verify.py": 990}
 MAX_CLASS_LINES = 150
 
 
@@ -181,7 +184,7 @@ def test_rooms_stay_small() -> None:
     for path in source_files():
         text = path.read_text()
         lines = text.count("\n")
-        if lines > MAX_MODULE_LINES:
+        if lines > LONGER_MODULES.get(str(path.relative_to(ROOT)), MAX_MODULE_LINES):
             too_long.append(f"{path.relative_to(ROOT)}: {lines} lines")
         for node in ast.walk(ast.parse(text)):
             if isinstance(node, ast.ClassDef):

@@ -8,9 +8,21 @@ certificate's documentation, ``exactcap/certificates/certify.py``), which tests 
 type needs, the capturing interval of paper IV-B and the claim's verdict. Any recorded
 number, index or verdict that differs from the recomputation is reported by name.
 
+Format 2 adds two kinds of witness, both recomputed here from the polygon alone:
+
+* cages (``certify --global``, ``exactcap/certificates/cages.py``): the free-space
+  triangulation is re-checked to tile the box minus the polygon (:class:`FreeSpace`), every
+  link leaving the grasp's component and every link of its escape chain is recomputed
+  exactly (:func:`check_cage`); ``proofs/cage_certificate.py`` says why that proves ``d+``;
+* disc fingers (``exactcap/certificates/discs.py``): offset vertices, the grown pieces at
+  them (re-checked at distance ``>= r`` from every edge), cones and the IV-B candidates in
+  this module's own square-root arithmetic (:class:`Root`: signs by integer squaring).
+
 Usage: ``python -m exactcap.verify CERT.json`` (or ``exactcap verify CERT.json``); exit
 status 0 when the certificate verifies, 1 when it does not, 2 when it cannot be read.
-Cost: O(n^2) for the simplicity check of an n-gon, O(n) per claim.
+Cost: O(n^2) for the simplicity check of an n-gon, O(n) per point claim, O(n) surd
+operations per disc claim (each sign exponential in the number of distinct radicands, at
+most four), O(|K| m) per cage witness for a component of |K| pieces and m triangles.
 """
 
 from __future__ import annotations
@@ -20,9 +32,10 @@ import json
 import sys
 from collections.abc import Sequence
 from fractions import Fraction
+from math import isqrt
 from typing import Any
 
-FORMAT = 1
+FORMAT = 2  # format 1 (no cage witnesses) is verified too
 MAX_BYTES = 256 * 1024 * 1024
 Point = tuple[Fraction, Fraction]
 Feature = tuple[str, int]
@@ -244,6 +257,191 @@ def interval(poly: Polygon, features: Sequence[Feature], grasp_type: int) -> dic
     }
 
 
+class FreeSpace:
+    """The recorded triangulation of the box minus the polygon, re-checked: distinct
+    vertices (the polygon's among them, the box's four corners), counter-clockwise
+    triangles, every directed edge once, the unpaired ones exactly the box's sides and the
+    polygon's edges, areas adding up to box minus polygon (``proofs/cage_certificate.py``)."""
+
+    def __init__(self, poly: Polygon, record: dict[str, Any]) -> None:
+        p = self.p = [(q(x), q(y)) for x, y in record["vertices"]]
+        at, self.t = record["polygon_vertices"], [tuple(t) for t in record["triangles"]]
+        if len(set(p)) != len(p) or [p[i] for i in at] != poly.v:
+            raise VerificationError("free space: repeated vertex, or not the polygon's vertices")
+        xs, ys = [x for x, _ in p], [y for _, y in p]
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        corners = {(x0, y0), (x1, y0), (x1, y1), (x0, y1)}
+        if not corners <= set(p) or not all(x0 < x < x1 and y0 < y < y1 for x, y in poly.v):
+            raise VerificationError("free space: no box with corners strictly around the polygon")
+        directed: set[tuple[int, int]] = set()
+        area = Fraction(0)
+        self.owners: dict[tuple[int, int], list[int]] = {}
+        for number, tri in enumerate(self.t):
+            if len(tri) != 3 or not all(type(v) is int and 0 <= v < len(p) for v in tri):
+                raise VerificationError(f"free space: triangle {number} is not 3 vertex indices")
+            a, b, c = (p[v] for v in tri)
+            twice = cross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1]))
+            sides = {(tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])}
+            if twice <= 0 or sides & directed:
+                raise VerificationError(f"free space: triangle {number} flat, clockwise or twice")
+            area += twice
+            directed |= sides
+            for u, v in sides:
+                self.owners.setdefault((min(u, v), max(u, v)), []).append(number)
+        w, h = x1 - x0, y1 - y0
+
+        def around(v: int) -> Fraction:  # position along the box's boundary, counter-clockwise
+            x, y = p[v]
+            if y == y0 or x == x1:
+                return x - x0 + (y - y0)
+            return 2 * w + h - (x - x0) + (y1 - y) if y == y1 else 2 * w + 2 * h - (y - y0)
+
+        box = sorted(
+            (v for v, (x, y) in enumerate(p) if x in (x0, x1) or y in (y0, y1)), key=around
+        )
+        outer = {(box[i - 1], box[i]) for i in range(len(box))}
+        hole = {(at[j], at[(j + 1) % poly.n])[:: -poly.s] for j in range(poly.n)}
+        polygon2 = sum((cross(poly.v[i - 1], poly.v[i]) for i in range(poly.n)), Fraction(0))
+        polygon2 = polygon2 * poly.s  # twice the polygon's area
+        unpaired = {e for e in directed if e[::-1] not in directed}
+        if unpaired != outer | hole or area != 2 * w * h - polygon2:
+            raise VerificationError(
+                "free space: the triangles do not tile the box minus the polygon"
+            )
+
+    def level(self, edge: Sequence[int], t: int) -> Fraction:
+        """The least squared distance between a triangulation edge and triangle ``t``: zero
+        when they share a vertex, else between a vertex of one and a side of the other."""
+        if set(edge) & set(self.t[t]):
+            return Fraction(0)
+        (a, b), corners = [self.p[v] for v in edge], [self.p[v] for v in self.t[t]]
+        sides = [(corners[i - 1], corners[i]) for i in range(3)]
+        to_sides = [segment2(x, s, e) for x in (a, b) for s, e in sides]
+        return min(to_sides + [segment2(c, a, b) for c in corners])
+
+    def link(self, moved: Sequence[int], fixed: int) -> dict[str, Any]:
+        """The record of the link moving one factor across an edge (``cages.py``)."""
+        across = sorted(set(self.t[moved[0]]) & set(self.t[moved[1]]))
+        if len(across) != 2 or moved[0] == moved[1]:
+            raise VerificationError(f"cage: triangles {list(moved)} share no edge")
+        d2 = text(self.level(across, fixed))
+        return {"moved": list(moved), "fixed": fixed, "across": across, "d2": d2}
+
+    def holds(self, t: int, x: Point) -> bool:
+        a, b, c = (self.p[v] for v in self.t[t])
+        return all(cross((e[0] - s[0], e[1] - s[1]), (x[0] - s[0], x[1] - s[1])) >= 0
+                   for s, e in ((a, b), (b, c), (c, a)))  # fmt: skip
+
+    def gap(self, piece: Sequence[int]) -> Fraction:
+        """The least squared distance between the piece's two disjoint triangles."""
+        one, two = ([self.p[v] for v in self.t[t]] for t in piece)
+        pairs = [(x, two) for x in one] + [(y, one) for y in two]
+        return min(segment2(x, c[i - 1], c[i]) for x, c in pairs for i in range(3))
+
+    def apart(self, piece: Sequence[int]) -> bool:
+        """Whether the piece's two triangles are disjoint (share no vertex)."""
+        return not set(self.t[piece[0]]) & set(self.t[piece[1]])
+
+
+def check_cage(
+    poly: Polygon, space: FreeSpace, where: str, features: list[Feature], cage: dict[str, Any]
+) -> tuple[Fraction, Fraction | None]:
+    """Re-check a cage witness (``exactcap/certificates/cages.py``): the grasp's piece, then
+    the capture level and, if recorded, the convergence level. Returns their squares."""
+    (_, m), (kind, j) = features
+    first, second = poly.v[m], poly.v[j]
+    if kind == "edge":
+        d = poly.d(j)
+        t = dot(poly.sub(m, j), d) / dot(d, d)
+        second = (poly.v[j][0] + t * d[0], poly.v[j][1] + t * d[1])
+    fingers = [[text(c) for c in first], [text(c) for c in second]]
+    expect(f"{where} fingers", cage["fingers"], fingers)
+    a, b = piece = tuple(cage["piece"])
+    inside = space.holds(a, first) and space.holds(b, second)
+    if not (inside or (space.holds(b, first) and space.holds(a, second))):
+        raise VerificationError(f"{where}: the grasp is not in its piece")
+    gap = (first[0] - second[0], first[1] - second[1])
+    g2 = dot(gap, gap)
+    d2 = check_level(space, where, piece, cage, "escape", g2)
+    if "convergence" not in cage:
+        return d2, None
+    c2 = check_level(space, f"{where} convergence", piece, cage["convergence"], "meet", g2)
+    return d2, c2
+
+
+def check_level(
+    space: FreeSpace, where: str, piece: Any, level: dict[str, Any], chain: str, g2: Fraction
+) -> Fraction:
+    """A component of pieces of disjoint triangles holding ``piece``, every link leaving it at
+    ``>= d2``, and a chain of links ``<= d2`` from ``piece`` to touching triangles (``escape``)
+    or to a piece outside the component with a minimum below ``d2`` (``meet``, another basin;
+    then no other basin may join the grasp's inside the component below ``d2``)."""
+    d2 = q(level["d2"])
+    component = {tuple(p) for p in level["component"]}
+    for i, k in component:
+        if not (type(i) is int and type(k) is int and 0 <= i <= k < len(space.t)):
+            raise VerificationError(f"{where}: piece {[i, k]} is not two sorted triangles")
+        if not space.apart((i, k)):
+            raise VerificationError(f"{where}: piece {[i, k]} holds a diagonal configuration")
+    if piece not in component or g2 > d2:
+        raise VerificationError(f"{where}: the grasp's piece is not in the component below d2")
+    leaving, inner = [], []
+    for i, k in sorted(component):
+        for moving, fixed in ((i, k), (k, i)):
+            for u, v in ((0, 1), (1, 2), (2, 0)):
+                edge = tuple(sorted((space.t[moving][u], space.t[moving][v])))
+                for other in space.owners[(edge[0], edge[1])]:
+                    to = tuple(sorted((other, fixed)))
+                    if other != moving and to not in component:
+                        leaving.append(space.link((moving, other), fixed))
+                    elif other != moving:
+                        inner.append((space.level(edge, fixed), (i, k), to))
+    leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
+    expect(f"{where} leaving", level["leaving"], leaving)
+    if any(q(record["d2"]) < d2 for record in leaving):
+        raise VerificationError(f"{where}: a link leaves the component below d2")
+    at = sorted(piece)
+    for number, step in enumerate(level[chain]):
+        moved, fixed = step["moved"], step["fixed"]
+        expect(f"{where} {chain}[{number}]", step, space.link(moved, fixed))
+        if sorted((moved[0], fixed)) != at or q(step["d2"]) > d2:
+            raise VerificationError(f"{where} {chain}[{number}]: not from the last piece, or > d2")
+        at = sorted((moved[1], fixed))
+    if chain == "escape" and space.apart(at):
+        raise VerificationError(f"{where}: the escape does not reach the diagonal")
+    if chain == "meet":
+        if tuple(at) in component or space.gap(at) >= d2:
+            raise VerificationError(f"{where}: the chain meets no other basin below d2")
+        single_basin(space, where, component, piece, inner, d2)
+    return d2
+
+
+def single_basin(
+    space: FreeSpace, where: str, component: set[Any], piece: Any, inner: list[Any], d2: Fraction
+) -> None:
+    """Kruskal inside the component: below ``d2`` the grasp's class never takes in a class
+    whose minimum lies below the level of the links joining them (another basin)."""
+    parent = {p: p for p in component}
+    low = {p: space.gap(p) for p in component}
+
+    def find(p: Any) -> Any:
+        while parent[p] != p:
+            p = parent[p]
+        return p
+
+    for value in sorted({value for value, _, _ in inner if value < d2}):
+        before = {p: find(p) for p in component}
+        lows = {p: low[before[p]] for p in component}
+        for _, a, b in (link for link in inner if link[0] == value):
+            ra, rb = find(a), find(b)
+            if ra != rb:
+                parent[rb], low[ra] = ra, min(low[ra], low[rb])
+        mine = find(piece)
+        for p in component:
+            if find(p) == mine and before[p] != before[piece] and lows[p] < value:
+                raise VerificationError(f"{where}: another basin joins at {text(value)} < d2")
+
+
 def segment2(point: Point, a: Point, b: Point) -> Fraction:
     u, w = (b[0] - a[0], b[1] - a[1]), (point[0] - a[0], point[1] - a[1])
     t = min(Fraction(1), max(Fraction(0), dot(w, u) / dot(u, u)))
@@ -290,11 +488,336 @@ def at_foot(poly: Polygon, claim: dict[str, Any], features: list[Feature], tol2:
     return True
 
 
-def check_claim(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> None:
+class Root:
+    """An exact real ``sum c * sqrt(r1) * sqrt(r2) ...`` (integer radicands ``r > 1``), for
+    disc fingers. ``sign`` splits off the largest radicand ``s``, ``x = a + b sqrt(s)``, and
+    decides by the signs of ``a``, ``b`` and ``a^2 - b^2 s`` (integer squaring, recursively)."""
+
+    def __init__(self, terms: dict[tuple[int, ...], Fraction] | Fraction | int = 0) -> None:
+        if not isinstance(terms, dict):
+            terms = {(): Fraction(terms)}
+        self.t = {m: c for m, c in terms.items() if c}
+
+    @staticmethod
+    def sqrt(value: Fraction) -> Root:
+        """``sqrt(value)`` for a rational ``value >= 0``: ``sqrt(p q) / q``."""
+        n, d = value.numerator * value.denominator, value.denominator
+        if n < 0:
+            raise VerificationError(f"square root of {value}")
+        r = isqrt(n)
+        return Root(Fraction(r, d)) if r * r == n else Root({(n,): Fraction(1, d)})
+
+    @staticmethod
+    def read(record: object) -> Root:
+        """A recorded value: a list of ``[coefficient, [radicands]]`` terms."""
+        if not isinstance(record, list):
+            raise VerificationError(f"expected a list of surd terms, got {record!r}")
+        out = Root()
+        for coefficient, radicands in record:
+            if not all(type(r) is int and r > 1 for r in radicands):
+                raise VerificationError(f"bad radicands {radicands!r}")
+            factor, monomial = prod_roots(radicands)
+            out = out + Root({monomial: factor * q(coefficient)})
+        return out
+
+    def __add__(self, other: Root | Fraction | int) -> Root:
+        out = dict(self.t)
+        for m, c in lift(other).t.items():
+            out[m] = out.get(m, Fraction(0)) + c
+        return Root(out)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Root:
+        return Root({m: -c for m, c in self.t.items()})
+
+    def __sub__(self, other: Root | Fraction | int) -> Root:
+        return self + -lift(other)
+
+    def __rsub__(self, other: Fraction | int) -> Root:
+        return lift(other) - self
+
+    def __mul__(self, other: Root | Fraction | int) -> Root:
+        out: dict[tuple[int, ...], Fraction] = {}
+        for m1, c1 in self.t.items():
+            for m2, c2 in lift(other).t.items():
+                factor, monomial = prod_roots([*m1, *m2])
+                out[monomial] = out.get(monomial, Fraction(0)) + factor * c1 * c2
+        return Root(out)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: Fraction | int) -> Root:
+        return Root({m: c / other for m, c in self.t.items()})
+
+    def bounds(self) -> tuple[Fraction, Fraction]:
+        """Rationals ``lo <= self <= hi`` (integer square roots to 2^-40)."""
+        lo = hi = Fraction(0)
+        for monomial, c in self.t.items():
+            n = 1
+            for r in monomial:
+                n *= r
+            root = isqrt(n << 80)
+            low, high = Fraction(root, 1 << 40), Fraction(root + (root * root < n << 80), 1 << 40)
+            lo, hi = lo + c * (low if c > 0 else high), hi + c * (high if c > 0 else low)
+        return lo, hi
+
+    def sign(self) -> int:
+        if not self.t or set(self.t) == {()}:
+            value = self.t.get((), Fraction(0))
+            return (value > 0) - (value < 0)
+        top = max(r for m in self.t for r in m)
+        a = Root({m: c for m, c in self.t.items() if top not in m})
+        b = Root({tuple(r for r in m if r != top): c for m, c in self.t.items() if top in m})
+        sa, sb = a.sign(), b.sign()
+        if sb in (0, sa):
+            return sa
+        return sb if sa == 0 else sa * (a * a - b * b * top).sign()
+
+
+def lift(value: Root | Fraction | int) -> Root:
+    return value if isinstance(value, Root) else Root(value)
+
+
+def prod_roots(radicands: Sequence[int]) -> tuple[Fraction, tuple[int, ...]]:
+    """``prod sqrt(r)`` as ``coefficient * monomial``, pairs of equal radicands taken out."""
+    coefficient, inside = Fraction(1), list[int]()
+    for r in sorted(radicands):
+        if inside and inside[-1] == r:
+            coefficient *= inside.pop()
+        else:
+            inside.append(r)
+    return coefficient, tuple(inside)
+
+
+def same(where: str, recorded: object, computed: Root) -> None:
+    if (Root.read(recorded) - computed).sign() != 0:
+        raise VerificationError(f"{where}: recorded {recorded!r} is not the recomputed value")
+
+
+class Grown:
+    """The polygon grown by ``r``: offset corners at concave vertices and the straight pieces
+    of the grown boundary at them, re-checked at distance ``>= r`` from every edge."""
+
+    def __init__(self, poly: Polygon, r: Fraction) -> None:
+        self.poly, self.r = poly, r
+
+    def offset(self, j: int) -> Root:
+        """``cross(d_j, p)`` on edge ``j``'s offset line, outside at distance ``r``."""
+        d = self.poly.d(j)
+        moved = Root.sqrt(dot(d, d)) * (self.poly.s * self.r)
+        return cross(d, self.poly.v[j % self.poly.n]) - moved
+
+    def corner(self, i: int) -> tuple[Any, Any]:
+        """The offset vertex of concave vertex ``i``: its two edges' offset lines meet."""
+        a, b = self.poly.d(i - 1), self.poly.d(i)
+        ka, kb, det = self.offset(i - 1), self.offset(i), cross(a, b)
+        return ((ka * b[0] - kb * a[0]) / det, (ka * b[1] - kb * a[1]) / det)
+
+    def end(self, j: int, at: int) -> tuple[Any, Any]:
+        """Where edge ``j``'s offset ends at its vertex ``at``: that vertex's offset vertex
+        if concave, else the start of its arc."""
+        if self.poly.concave(at % self.poly.n):
+            return self.corner(at)
+        nu, d = self.poly.nu(j), self.poly.d(j)
+        scale = Root.sqrt(dot(d, d)) * self.r / dot(d, d)
+        v = self.poly.v[at % self.poly.n]
+        return (v[0] - scale * nu[0], v[1] - scale * nu[1])
+
+    def free(self, p: Any, e: Any) -> bool:
+        """Whether the segment ``pe`` stays at distance ``>= r`` from every edge (at equal
+        distance it touches). Meeting segments fail; else the four end-to-segment distances.
+        An edge whose bounding box is more than ``r`` from the segment's (rational bounds of
+        the surds) is far without more ado."""
+        r2 = self.r * self.r
+        bx = [bound for c in (p[0], e[0]) for bound in lift(c).bounds()]
+        by = [bound for c in (p[1], e[1]) for bound in lift(c).bounds()]
+        for j in range(self.poly.n):
+            a, b = self.poly.v[j], self.poly.v[(j + 1) % self.poly.n]
+            gap_x = max(min(a[0], b[0]) - max(bx), min(bx) - max(a[0], b[0]))
+            gap_y = max(min(a[1], b[1]) - max(by), min(by) - max(a[1], b[1]))
+            if max(gap_x, gap_y) > self.r:
+                continue
+            o = [orient(p, e, a), orient(p, e, b), orient(a, b, p), orient(a, b, e)]
+            if any(o) and o[0] * o[1] <= 0 and o[2] * o[3] <= 0:
+                return False
+            pairs = ((p, a, b), (e, a, b), (a, p, e), (b, p, e))
+            if not all(far(x, s, t, r2) for x, s, t in pairs):
+                return False
+        return True
+
+
+def orient(a: Any, b: Any, c: Any) -> int:
+    return rcross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1])).sign()
+
+
+def far(x: Any, a: Any, b: Any, r2: Fraction) -> bool:
+    """``dist(x, segment ab)^2 >= r2``, without dividing by a surd."""
+    u, w = (b[0] - a[0], b[1] - a[1]), (x[0] - a[0], x[1] - a[1])
+    t, length2 = rdot(w, u), rdot(u, u)
+    if t.sign() <= 0 or (t - length2).sign() >= 0:
+        z = w if t.sign() <= 0 else (x[0] - b[0], x[1] - b[1])
+        return (rdot(z, z) - r2).sign() >= 0
+    return (rcross(u, w) * rcross(u, w) - length2 * r2).sign() >= 0
+
+
+def rcross(p: Any, r: Any) -> Root:
+    return lift(p[0] * r[1] - p[1] * r[0])
+
+
+def rdot(p: Any, r: Any) -> Root:
+    return lift(p[0] * r[0] + p[1] * r[1])
+
+
+def same_points(where: str, recorded: list[Any], computed: list[Any]) -> None:
+    if len(recorded) != len(computed):
+        raise VerificationError(f"{where}: {len(recorded)} points recorded, {len(computed)} due")
+    for number, (point, value) in enumerate(zip(recorded, computed, strict=True)):
+        same(f"{where}[{number}].x", point[0], value[0])
+        same(f"{where}[{number}].y", point[1], value[1])
+
+
+def ray_distance2(end: Any, apex: Any, u: Point) -> Root:
+    """Squared distance from ``end`` to the ray from ``apex`` along rational ``u``."""
+    off = (end[0] - apex[0], end[1] - apex[1])
+    if rdot(off, u).sign() <= 0:
+        return rdot(off, off)
+    return rcross(u, off) * rcross(u, off) / dot(u, u)
+
+
+def disc_cone(poly: Polygon, where: str, test: dict[str, Any], vertex: int, w: Any) -> bool:
+    """A cone test of ``certify.py`` with a surd direction, compared with the record."""
+    a, b = poly.nu(vertex - 1), poly.nu(vertex)
+    c, x1, x2 = cross(a, b), rcross(w, b), rcross(a, w)
+    inside = (x1 * c).sign() > 0 and (x2 * c).sign() > 0
+    due = {"vertex": vertex, "c": text(c), "x1": 0, "x2": 0, "inside": inside}
+    expect(where, {**test, "x1": 0, "x2": 0}, due)
+    same(f"{where}.x1", test["x1"], x1)
+    same(f"{where}.x2", test["x2"], x2)
+    return inside
+
+
+def check_disc(poly: Polygon, claim: dict[str, Any], r: Fraction, tol2: Fraction) -> list[str]:
+    """Re-check a disc-finger claim at the offset vertex of concave vertex ``m`` and the
+    offset vertex of concave vertex ``k`` (type 1) or the offset of edge ``j`` (type 2)
+    (``exactcap/certificates/discs.py``); returns the failures."""
+    where, grown, w = f"claim {claim['index']}", Grown(poly, r), claim["witnesses"]
+    (k1, m), (k2, k) = [next(iter(f.items())) for f in claim["features"]]
+    pair = k2 == "edge"
+    if k1 != "vertex" or not poly.concave(m) or m == k or (pair and k in (m, (m - 1) % poly.n)):
+        raise VerificationError(f"{where}: disc witnesses need a concave vertex and another")
+    if not pair and (k2 != "vertex" or not poly.concave(k)):
+        raise VerificationError(f"{where}: disc witnesses need two distinct concave vertices")
+    expect(f"{where} type", w["type"], 2 if pair else 1)
+    corners = [grown.corner(m)] if pair else [grown.corner(m), grown.corner(k)]
+    ends = [[grown.end(i - 1, i - 1), grown.end(i, i + 1)] for i in (m, k)[: len(corners)]]
+    if pair:
+        ends.append([grown.end(k, k), grown.end(k, k + 1)])  # the piece along edge k
+    same_points(f"{where} corners", w["corners"], corners)
+    expect(f"{where} ends", len(w["ends"]), 2)
+    for number, (before, after) in enumerate(ends):
+        same_points(f"{where} ends[{number}]", w["ends"][number], [before, after])
+        segments = [(before, after)] if number == len(corners) else []
+        segments = segments or [(before, corners[number]), (corners[number], after)]
+        if not all(grown.free(p, e) for p, e in segments):
+            raise VerificationError(f"{where}: a grown piece ({number}) comes nearer than r")
+    matches = claim.get("matches", [])
+    if matches and [match["vertex"] for match in matches] != [m, k]:
+        raise VerificationError(f"{where}: the fingers are not matched to the two corners")
+    for number, match in enumerate(matches):
+        finger = (q(match["finger"][0]), q(match["finger"][1]))
+        at = corners[number]
+        gap = (at[0] - finger[0], at[1] - finger[1])
+        same(f"{where} finger {number} d2", match["d2"], rdot(gap, gap))
+        if (rdot(gap, gap) - tol2).sign() > 0:
+            raise VerificationError(f"{where}: finger {number} is not within tolerance")
+    squeezing = claim["kind"] == "squeezing"
+    if pair:
+        inside, lo2, candidates = disc_type2(poly, where, w, corners[0], ends, (m, k))
+    else:
+        vector = (corners[1][0] - corners[0][0], corners[1][1] - corners[0][1])
+        minus = (-vector[0], -vector[1])
+        at_m, at_k = (vector, minus) if squeezing else (minus, vector)
+        inside = disc_cone(poly, f"{where} cone_first", w["tests"]["cone_first"], m, at_m)
+        inside &= disc_cone(poly, f"{where} cone_second", w["tests"]["cone_second"], k, at_k)
+        lo2, candidates = rdot(vector, vector), []
+        for here, there in ((0, 1), (1, 0)):
+            index = (m, k)[there]
+            back = poly.d(index - 1)
+            for end in ends[here]:
+                for u in ((-back[0], -back[1]), poly.d(index)):
+                    candidates.append(ray_distance2(end, corners[there], u))
+    equilibrium = inside and (squeezing or not pair)
+    failures = [] if equilibrium else ["not an equilibrium"]
+    if equilibrium and claim["claimed_type"] != w["type"]:
+        failures.append("wrong type")
+    if not (equilibrium and squeezing):
+        if "interval" in w:
+            raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
+        return failures
+    best = 0
+    recorded = w["interval"]["candidates"]
+    expect(f"{where} interval.candidates", len(recorded), len(candidates))
+    for number, value in enumerate(candidates):
+        same(f"{where} interval.candidates[{number}]", recorded[number], value)
+        best = number if (value - candidates[best]).sign() < 0 else best
+    hi2 = candidates[best]
+    expect(f"{where} interval.attained_by", w["interval"]["attained_by"], best)
+    same(f"{where} interval.lo2", w["interval"]["lo2"], lo2)
+    same(f"{where} interval.hi2", w["interval"]["hi2"], hi2)
+    if "opening" in w:
+        lo, hi = q(w["opening"][0]), q(w["opening"][1])
+        fits = (lo * lo - lo2).sign() >= 0 and (hi * hi - hi2).sign() <= 0
+        if not (0 <= lo <= hi and fits):
+            failures.append("opening outside the interval")
+    return failures
+
+
+def disc_type2(
+    poly: Polygon, where: str, w: dict[str, Any], corner: Any, ends: Any, mj: tuple[int, int]
+) -> tuple[bool, Root, list[Root]]:
+    """The type-2 tests (the foot of the corner strictly inside the offset piece of edge
+    ``j``, the corner on its inner side, ``-nu_j`` inside the cone) and the IV-B candidates:
+    the piece's ends against the corner's rays, the corner's far ends against the line."""
+    (m, j), d = mj, poly.d(mj[1])
+    start, stop = ends[-1]
+    offset = (corner[0] - start[0], corner[1] - start[1])
+    t, side = rdot(offset, d), rcross(d, offset) * poly.s
+    extent = rdot((stop[0] - start[0], stop[1] - start[1]), d)
+    for key, value in (("t", t), ("extent", extent), ("side", side)):
+        same(f"{where} tests.{key}", w["tests"][key], value)
+    nu = poly.nu(j)
+    cone = disc_cone(poly, f"{where} tests.cone", w["tests"]["cone"], m, (-nu[0], -nu[1]))
+    inside = t.sign() > 0 and (t - extent).sign() < 0 and side.sign() > 0 and cone
+    candidates = []
+    back = poly.d(m - 1)
+    for end in (start, stop):
+        for u in ((-back[0], -back[1]), poly.d(m)):
+            candidates.append(ray_distance2(end, corner, u))
+    for end in ends[0]:
+        across = rcross(d, (end[0] - start[0], end[1] - start[1]))
+        candidates.append(across * across / dot(d, d))
+    return inside, side * side / dot(d, d), candidates
+
+
+def check_claim(
+    poly: Polygon, claim: dict[str, Any], tol2: Fraction, space: FreeSpace | None = None
+) -> None:
     """Recompute one claim; raise VerificationError naming the first difference."""
     where = f"claim {claim['index']}"
     failures: list[str] = []
     features: list[Feature] | None = None
+    radius = q(claim.get("radius", "0"))
+    if radius != 0:
+        if radius < 0 or "question" in claim or "witnesses" not in claim:
+            failures.append("a disc claim without witnesses")
+        else:
+            failures += check_disc(poly, claim, radius, tol2)
+        verdict = "fails" if failures or claim["reasons"] else "holds"
+        expect(f"{where} verdict", claim["verdict"], verdict)
+        if failures and not claim["reasons"]:
+            raise VerificationError(f"{where}: fails ({failures[0]}) but records no reason")
+        return
     if "matches" in claim:
         matched = check_matches(poly, claim, tol2)
         features = matched if len(matched) == 2 else None
@@ -346,6 +869,23 @@ def check_claim(poly: Polygon, claim: dict[str, Any], tol2: Fraction) -> None:
                     failures.append("opening outside the interval")
         elif "interval" in witnesses:
             raise VerificationError(f"{where}: an interval is recorded for a grasp that has none")
+        cage_grasp = equilibrium and kind == "squeezing" and grasp_type in (1, 2)
+        if space is not None and cage_grasp and q(claim.get("radius", "0")) == 0:
+            d2, c2 = check_cage(poly, space, f"{where} cage", features, witnesses["cage"])
+            for key, value in claim.get("question", {}).items():
+                asked = q(value)
+                if key not in ("capture", "caged", "converges") or asked < 0:
+                    raise VerificationError(f"{where}: bad question {key!r}")
+                if key == "converges" and c2 is None:
+                    raise VerificationError(f"{where}: no convergence witness")
+                holds = {"capture": asked * asked == d2, "caged": asked * asked < d2,
+                         "converges": c2 is not None and asked * asked < c2}  # fmt: skip
+                if not holds[key]:
+                    failures.append(f"not {key} at {value}")
+        elif "cage" in witnesses:
+            raise VerificationError(f"{where}: a cage witness is recorded for a grasp with none")
+    if "question" in claim and not (features and "cage" in claim["witnesses"]):
+        failures.append("a cage question without a cage witness")
     expect(
         f"{where} verdict", claim["verdict"], "fails" if failures or claim["reasons"] else "holds"
     )
@@ -372,8 +912,11 @@ def _verify(certificate: dict[str, Any], check_hash: bool) -> str:
     if not isinstance(certificate, dict):
         raise VerificationError("a certificate is a JSON object")
     kind = certificate.get("certificate")
-    if kind != "exactcap grasp certificate" or certificate.get("format") != FORMAT:
-        raise VerificationError("not an exactcap grasp certificate of format 1")
+    form = certificate.get("format")
+    if kind != "exactcap grasp certificate" or form not in (1, FORMAT):
+        raise VerificationError("not an exactcap grasp certificate of format 1 or 2")
+    if form == 1 and "free_space" in certificate:
+        raise VerificationError("a format 1 certificate has no free space")
     body = {k: v for k, v in certificate.items() if k != "certificate_sha256"}
     recorded_polygon = certificate["polygon"]
     poly = Polygon(recorded_polygon["vertices"])
@@ -390,9 +933,10 @@ def _verify(certificate: dict[str, Any], check_hash: bool) -> str:
         expected = q(tolerance["given"]) ** 2
     expect("tolerance squared", tolerance["squared"], text(expected))
     tol2 = expected
+    space = FreeSpace(poly, certificate["free_space"]) if "free_space" in certificate else None
     for position, claim in enumerate(certificate["claims"]):
         expect(f"claim {position} index", claim["index"], position)
-        check_claim(poly, claim, tol2)
+        check_claim(poly, claim, tol2, space)
     verdicts = [c["verdict"] for c in certificate["claims"]]
     summary = {
         "claims": len(verdicts),

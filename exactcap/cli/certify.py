@@ -28,8 +28,9 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
             "Check each claimed grasp in GRASPS.json "
             "(exactcap/certificates/schemas/grasps.schema.json) "
             "exactly: an equilibrium of the claimed type that immobilizes, with the intended "
-            "opening range inside the capturing interval. Writes a certificate with every "
-            "witness; exit status 0 when every claim holds, 1 when any fails."
+            "opening range inside the capturing interval (disc fingers when a claim has a "
+            "radius; the whole polygon's capture opening with --global). Writes a certificate "
+            "with every witness; exit status 0 when every claim holds, 1 when any fails."
         ),
     )
     certify_parser.add_argument("polygon", help="polygon file")
@@ -40,6 +41,20 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         type=exact_number("--tolerance"),
         help="absolute tolerance for matching finger coordinates (exact number; default "
         "1e-9 times the bounding-box diagonal)",
+    )
+    certify_parser.add_argument(
+        "--global",
+        dest="whole_polygon",
+        action="store_true",
+        help="certify the whole-polygon capture opening d+ of every immobilizing squeezing "
+        "point-finger claim (free-space triangulation, caged component, escape chain); "
+        "needed by claims with 'capture' or 'caged'",
+    )
+    certify_parser.add_argument(
+        "--report",
+        metavar="REVIEW.html",
+        help="also write a self-contained review page: the polygon, every claim drawn, its "
+        "verdict and reasons, the certificate's hash and the command that re-verifies it",
     )
     add_max_vertices_option(certify_parser)
     return certify_parser
@@ -58,6 +73,10 @@ def run(arguments: argparse.Namespace) -> int:
 
     refuse_inputs(arguments.output, [arguments.polygon, arguments.grasps], "certificate")
     check_writable_target(arguments.output)
+    if arguments.report is not None:
+        inputs = [arguments.polygon, arguments.grasps, arguments.output]
+        refuse_inputs(arguments.report, inputs, "review document")
+        check_writable_target(arguments.report)
     limits = limits_of(arguments)
     polygon_bytes = read_input(arguments.polygon, limits)
     polygon = polygon_from_bytes(polygon_bytes, arguments.polygon, limits=limits)
@@ -75,10 +94,15 @@ def run(arguments: argparse.Namespace) -> int:
             polygon_sha256=hashlib.sha256(polygon_bytes).hexdigest(),
             grasps_sha256=hashlib.sha256(grasps_bytes).hexdigest(),
             tolerance=tolerance,
+            cages=arguments.whole_polygon,
         )
     except InputError as error:
         raise error.at(where) from None
     write_atomically(arguments.output, dumps(certificate))
+    if arguments.report is not None:
+        from exactcap.certificates.review import review_page
+
+        write_atomically(arguments.report, review_page(certificate, arguments.output))
     for entry in certificate["claims"]:
         label = f"claim {entry['index']}" + (f" ({entry['id']})" if entry["id"] else "")
         reasons = "; ".join(entry["reasons"])
