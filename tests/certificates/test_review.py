@@ -92,6 +92,7 @@ def test_the_report_is_never_an_input(tmp_path: Path, capsys: pytest.CaptureFixt
     assert not cert.exists()
 
 
+@pytest.mark.browser
 def test_chromium_draws_the_page(tmp_path: Path) -> None:
     browser = shutil.which("chromium")
     if browser is None:
