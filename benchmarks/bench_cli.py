@@ -6,7 +6,8 @@ Usage: ``python -m benchmarks.bench_cli [--sizes 200 600 2000 10000] [--repeat 3
 For random star polygons (``benchmarks.polygons.random_star_polygon``, seed 1, coordinates
 up to 10^6) each command runs as a fresh process, ``python -m exactcap.cli ...`` with its
 output to ``/dev/null``, and is measured by the kernel (``os.wait4``: user + system CPU
-seconds and peak resident memory, the interpreter's start-up included). Next to it, the
+seconds and peak resident memory, the interpreter's start-up included), started from a
+small launcher process so that its peak is its own. Next to it, the
 library call the command wraps runs in this process (CPU seconds): ``analyse()`` for the
 analyse variants and ``check``, ``analyse_disc`` for ``--radius``, ``analyse`` plus
 ``global_results`` for ``--global``. Printed per row: both times, ``cli/api`` (the cost of
@@ -57,18 +58,29 @@ JOBS = (
 )
 
 
+#: Run by a fresh small interpreter: starts the command and prints its CPU time and peak
+#: memory. A child forked straight from this process would count this process's memory (the
+#: library calls' results) in its peak: Linux keeps the high-water mark across ``exec``.
+LAUNCHER = """
+import os, subprocess, sys
+with open(os.devnull, "wb") as sink:
+    child = subprocess.Popen(sys.argv[1:], stdout=sink, stderr=subprocess.PIPE)
+    error = child.stderr.read().decode(errors="replace")
+    _, status, usage = os.wait4(child.pid, 0)
+print(os.waitstatus_to_exitcode(status), usage.ru_utime + usage.ru_stime, usage.ru_maxrss)
+sys.stderr.write(error)
+"""
+
+
 def cli_run(command: list[str]) -> tuple[float, float]:
     """CPU seconds (user + system) and peak memory (MiB) of one process, by the kernel."""
-    with open(os.devnull, "wb") as sink:
-        process = subprocess.Popen(command, stdout=sink, stderr=subprocess.PIPE)
-        _, status, usage = os.wait4(process.pid, 0)
-        assert process.stderr is not None
-        error = process.stderr.read().decode(errors="replace")
-        process.stderr.close()
-    code = os.waitstatus_to_exitcode(status)
-    if code not in (0, 1):  # check exits 1 when something is not certified
-        raise SystemExit(f"{' '.join(command)} failed ({code}): {error.strip()}")
-    return usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
+    done = subprocess.run(
+        [sys.executable, "-c", LAUNCHER, *command], capture_output=True, text=True, check=True
+    )
+    code, cpu, peak = done.stdout.split()
+    if int(code) not in (0, 1):  # check exits 1 when something is not certified
+        raise SystemExit(f"{' '.join(command)} failed ({code}): {done.stderr.strip()}")
+    return float(cpu), int(peak) / 1024
 
 
 def api_time(kind: str, path: Path, types: frozenset[int] | None, repeat: int) -> float:
