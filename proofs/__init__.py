@@ -14,6 +14,7 @@ from proofs import (
     cone,
     convex_convex,
     convex_escape,
+    disc_bracket,
     dstar_bound,
     endpoints,
     grown_boundary,
@@ -32,4 +33,5 @@ MODULES = (
     convex_convex,
     grown_boundary,
     capture_pieces,
+    disc_bracket,
 )

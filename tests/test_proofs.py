@@ -11,6 +11,7 @@ from proofs import (
     cone,
     convex_convex,
     convex_escape,
+    disc_bracket,
     dstar_bound,
     endpoints,
     grown_boundary,
@@ -69,7 +70,7 @@ def test_proofs_run_as_a_module() -> None:
     result = subprocess.run(
         [sys.executable, "-m", "proofs"], capture_output=True, text=True, check=True
     )
-    assert result.stdout.count("checked") == 19
+    assert result.stdout.count("checked") == sum(len(module.verify()) for module in MODULES)
 
 
 def test_endpoints_fails_with_a_wrong_closed_form() -> None:
@@ -110,3 +111,15 @@ def test_capture_pieces_fail_with_wrong_claims() -> None:
         capture_pieces.verify(homotopy=lambda u, v, t: t * (dot(u, u) - dot(v, v)))
     with pytest.raises(ProofFailure, match="value at t"):
         capture_pieces.verify(segment=lambda a, d, b: cross(d, sub(b, a)) ** 2 / dot(d, d) ** 2)
+
+
+def test_disc_bracket_fails_with_a_wrong_meeting_point() -> None:
+    with pytest.raises(ProofFailure, match="meeting point is on line"):
+        disc_bracket.verify(
+            meet=lambda u, ru, v, rv: ((ru * v[1] - rv * u[1]) / cross(u, v), (ru - rv) / 2)
+        )
+
+
+def test_disc_bracket_fails_with_a_point_off_the_circle() -> None:
+    with pytest.raises(ProofFailure, match="rational points of the circle"):
+        disc_bracket.verify(unit=lambda t: ((1 - t**2) / (1 + t**2), t / (1 + t**2)))

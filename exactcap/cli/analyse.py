@@ -18,6 +18,7 @@ from exactcap.cli.common import (
     add_radius_option,
     add_selection_options,
     add_stretching_option,
+    exact_number,
     limits_of,
     selection_of,
 )
@@ -68,6 +69,15 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         ),
     )
     analyse_parser.add_argument(
+        "--tolerance",
+        type=exact_number("--tolerance"),
+        default=None,
+        help=(
+            "with --radius and --global: refine each capture bracket until upper - lower <= "
+            "TOLERANCE * upper (an exact rational in (0, 1), default 1e-9)"
+        ),
+    )
+    analyse_parser.add_argument(
         "--engine",
         choices=["exact", "float"],
         default="exact",
@@ -83,8 +93,12 @@ def run(arguments: argparse.Namespace) -> int:
     from exactcap.reports.grasps import analysis_document, write_analysis_json, write_report
 
     radius = arguments.radius
-    if arguments.global_openings and (radius > 0 or arguments.engine == "float"):
-        raise InputError("--global is for point fingers (--radius 0) and the exact engine")
+    if arguments.global_openings and arguments.engine == "float":
+        raise InputError("--global needs the exact engine")
+    if arguments.tolerance is not None and not (radius > 0 and arguments.global_openings):
+        raise InputError("--tolerance is for disc fingers with --global (--radius R --global)")
+    if arguments.tolerance is not None and not 0 < arguments.tolerance < 1:
+        raise InputError(f"--tolerance must be in (0, 1), not {arguments.tolerance}")
     if arguments.jsonl and (radius > 0 or arguments.engine == "float" or arguments.global_openings):
         raise InputError(
             "--jsonl streams the exact point-finger search: no --radius, --engine float or --global"
@@ -147,10 +161,25 @@ def _run_disc(
     analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
     if types is not None or arguments.immobilizing or arguments.top:
         analysis = select_grasps(analysis, types, arguments.immobilizing, arguments.top or None)
+    captures = None
+    if arguments.global_openings:
+        from exactcap.cages.disc_capture import DEFAULT_TOLERANCE, disc_captures
+
+        tolerance = arguments.tolerance or DEFAULT_TOLERANCE
+        captures = disc_captures(analysis, tolerance=tolerance)
     if arguments.json:
-        sys.stdout.write(dumps(disc_document(analysis)))
+        document = disc_document(analysis)
+        if captures is not None:
+            from exactcap.reports.disc_capture import attach_captures
+
+            attach_captures(document, analysis, captures)
+        sys.stdout.write(dumps(document))
     else:
         sys.stdout.write(render_disc_report(analysis))
+        if captures is not None:
+            from exactcap.reports.disc_capture import render_capture_table
+
+            sys.stdout.write(render_capture_table(analysis, captures))
     return EXIT_OK
 
 

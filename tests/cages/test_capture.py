@@ -448,8 +448,10 @@ def test_cli_global_json_and_text(capsys: pytest.CaptureFixture[str], tmp_path) 
     document = json.loads(capsys.readouterr().out)
     (stretching,) = [g for g in document["grasps"] if g["kind"] == "stretching"]
     assert stretching["release"]["squared"] == "10000/109"
-    assert main(["analyse", str(dovetail), "--global", "--radius", "1/10"]) == 2
-    assert "--global" in capsys.readouterr().err
+    assert main(["analyse", str(dovetail), "--global", "--radius", "1/10"]) == 0
+    assert "capture opening d+ of the disc centres" in capsys.readouterr().out
+    assert main(["analyse", str(dovetail), "--global", "--engine", "float"]) == 2
+    assert "--global needs the exact engine" in capsys.readouterr().err
     assert main(["analyse", str(path)]) == 0
     assert "Whole polygon" not in capsys.readouterr().out
 

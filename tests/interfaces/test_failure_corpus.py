@@ -126,8 +126,15 @@ CASES: dict[str, Case] = {
                                     message="must be from 3", files=P),
     "analyse: over max-vertices": case("analyse", "@p.json", "--max-vertices", "5",
                                        message="10 vertices exceed the limit of 5", files=P),
-    "analyse: global with discs": case("analyse", "@p.json", "--global", "--radius", "1",
-                                       message="--global is for point fingers", files=P),
+    "analyse: tolerance without global": case(
+        "analyse", "@p.json", "--radius", "1", "--tolerance", "1/10",
+        message="--tolerance is for disc fingers with --global", files=P),
+    "analyse: tolerance of one": case(
+        "analyse", "@p.json", "--radius", "1", "--global", "--tolerance", "1",
+        message="--tolerance must be in (0, 1)", files=P),
+    "analyse: tolerance not a number": case(
+        "analyse", "@p.json", "--radius", "1", "--global", "--tolerance", "tiny",
+        message="not an exact number", files=P),
     "analyse: unknown engine": case("analyse", "@p.json", "--engine", "gpu",
                                     message="invalid choice", files=P),
     "analyse: control characters in the name": case(

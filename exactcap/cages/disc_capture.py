@@ -1,0 +1,463 @@
+"""A certified exact bracket of the capture opening of disc-finger grasps (issue 19).
+
+For disc fingers of radius ``r`` the opening is the distance between the discs' *centres*
+(as everywhere in exactcap's disc output), and a centre lives in the closed free space
+``F_G = {x : dist(x, P) >= r}``, the plane minus the interior of the grown polygon ``G``
+(its outer component: :mod:`exactcap.discs.grown`). The capture opening ``d+(g)`` of a
+squeezing grasp ``g = (a, b)`` (two centres on ``G``'s boundary) is, as for point fingers
+(:mod:`exactcap.cages.capture`), the least ``c`` such that ``g``'s component of
+``{(p, q) in F_G x F_G : |p - q| <= c}`` reaches the diagonal. Whether the discs overlap each
+other is not modelled, as in the paper's squeezing analysis.
+
+The bracket (proved in ``proofs/disc_bracket.py``; the polygons come from
+:mod:`exactcap.cages.disc_chains`, certified ``I subset G subset O`` after filling):
+
+* **lower** ``= max(|g|, E_I(P))``: ``F_G`` lies in ``F_I``, the free space of the inner
+  polygon, so every escape path of ``g`` in ``F_G`` is one in ``F_I`` and ``d+_G(g) >=
+  d+_I(g)``. For any piece ``P = T_i x T_j`` of ``F_I``'s cover holding ``g``,
+  ``d+_I(g) = max(|g|, E_I(P))`` exactly, where ``E_I(P)`` is the level at which ``P``'s class
+  of the exact sweep first holds the diagonal's piece: at a level ``c >= |g|`` the piece's
+  sublevel set is convex and holds ``g``, so ``g``'s component is the union over ``P``'s class.
+* **upper** ``= max(|g|, |g'|, E_O(P'))`` for a rational configuration ``g' = (a', b')`` on
+  the outer polygon's boundary with both segments ``[a, a']`` and ``[b, b']`` checked, exactly,
+  to stay in ``F_G``: the straight motion from ``g`` to ``g'`` has opening at most
+  ``max(|g|, |g'|)`` (the difference of the fingers moves affinely, its length is convex),
+  and from ``g'`` the fingers reach the diagonal inside ``F_O``, a subset of ``F_G``, at
+  ``max(|g'|, E_O(P'))``.
+
+No correspondence between the grasp's basin and a local minimum of either approximation is
+needed: both bounds are escape levels of the configuration ``g`` itself (or of ``g'``, joined
+to it). The approximations may have no minimum near ``g`` at all, or one in another place;
+the bounds hold either way. What the approximation error costs is only width.
+
+Refinement: the arcs that the two bottlenecks (the escape links' witnesses) come near get
+eight times as many samples around the witness's angle, round after round, until ``upper -
+lower <= tolerance * upper`` or a round budget is spent; the width reached is reported. With
+the junctions moved by ``r 2^-52`` the bracket cannot shrink below about that.
+
+Cost per round: two sweeps (O(m^2 log m) for ``m`` polygon vertices: ``n`` plus the arc samples)
+and O(n) exact surd tests per finger for the segment checks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+
+from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
+from exactcap.cages.capture import FreeSpaceCover
+from exactcap.cages.disc_chains import (
+    ApproximationError,
+    ArcSamples,
+    GridPolygon,
+    arc_angles,
+    build_inner,
+    build_outer,
+)
+from exactcap.cages.merge_tree import exact_order
+from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
+from exactcap.discs.grown import GrownBoundary
+from exactcap.errors import InvariantError
+from exactcap.geometry.polygon import Point
+from exactcap.progress import task
+
+__all__ = [
+    "DEFAULT_TOLERANCE",
+    "CaptureEnd",
+    "DiscCapture",
+    "disc_captures",
+    "segment_clear",
+    "squeezing_grasps",
+]
+
+DEFAULT_TOLERANCE = Fraction(1, 10**9)
+DEFAULT_ROUNDS = 8
+DEFAULT_SAMPLES = 256
+
+
+@dataclass(frozen=True)
+class CaptureEnd:
+    """One end of a bracket: its exact square (user units) and what attains it.
+
+    ``attained_by`` is ``"grasp"`` (the grasp's own opening ``|g|``), ``"moved grasp"``
+    (``|g'|``, upper ends only) or ``"escape"``: the exact sweep's bottleneck on the inner
+    (lower) or outer (upper) polygon, with ``fingers`` a finger pair attaining it there.
+    """
+
+    squared: Surd
+    attained_by: str
+    fingers: tuple[Point, Point] | None
+
+    @property
+    def value(self) -> Surd:
+        """The opening itself, exactly (a square root of :attr:`squared`)."""
+        return self.squared.tower.sqrt(self.squared)
+
+
+@dataclass(frozen=True)
+class DiscCapture:
+    """The bracket of one squeezing grasp: ``lower <= d+ <= upper`` (module docstring).
+
+    ``upper`` is None when no outer bound could be certified (``reason`` says why).
+    ``exact`` when both ends are equal; ``converged`` when ``upper - lower <= tolerance *
+    upper``; ``rounds`` refinement rounds and ``samples`` arc samples were used.
+    """
+
+    grasp: DiscGrasp
+    lower: CaptureEnd
+    upper: CaptureEnd | None
+    exact: bool
+    converged: bool
+    rounds: int
+    samples: int
+    reason: str | None = None
+
+    @property
+    def width(self) -> Surd | None:
+        """``upper - lower``, exactly."""
+        return None if self.upper is None else self.upper.value - self.lower.value
+
+
+def squeezing_grasps(analysis: DiscAnalysis) -> list[DiscGrasp]:
+    """The immobilizing squeezing grasps that get a bracket, in the analysis's order."""
+    return [g for g in analysis.grasps if g.kind == "squeezing"]
+
+
+def disc_captures(
+    analysis: DiscAnalysis,
+    *,
+    tolerance: Fraction = DEFAULT_TOLERANCE,
+    max_rounds: int = DEFAULT_ROUNDS,
+    max_samples: int = DEFAULT_SAMPLES,
+) -> list[DiscCapture]:
+    """Brackets for :func:`squeezing_grasps` of ``analysis``, refined to ``tolerance``
+    (relative), for at most ``max_rounds`` rounds and ``max_samples`` arc samples beyond the
+    first round's (each round's sweeps cost O(m^2 log m) in the polygons' size m, so the
+    budget bounds the time). See the module docstring."""
+    boundary = analysis.boundary
+    grasps = squeezing_grasps(analysis)
+    if not grasps:
+        return []
+    feet: dict[int, list[tuple[int, SurdPoint]]] = {}
+    for index, grasp in enumerate(grasps):
+        if grasp.type == 2:
+            feet.setdefault(grasp.second, []).append((index, grasp.fingers[1]))
+    samples = ArcSamples.initial(boundary)
+    budget = samples.count + max_samples
+    results: list[DiscCapture] = []
+    clear: dict[int, bool] | None = None
+    with task("disc capture: refinement rounds", max_rounds) as advance:
+        for round_number in range(1, max_rounds + 1):
+            reason: str | None = None
+            try:
+                inner: GridPolygon | None = build_inner(boundary, samples)
+            except ApproximationError:
+                inner = None  # the lower end falls back to |g|, always a lower bound
+            try:
+                outer: GridPolygon | None = build_outer(boundary, samples, feet)
+            except ApproximationError as error:
+                outer, reason = None, str(error)
+            if outer is not None and clear is None:
+                clear = {i: _moves_clear(boundary, g, i, outer) for i, g in enumerate(grasps)}
+            lowers = (
+                _lower_ends(boundary, inner, grasps)
+                if inner is not None
+                else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+            )
+            uppers = (
+                _upper_ends(boundary, outer, grasps, clear or {}) if outer is not None else None
+            )
+            results = []
+            for index, grasp in enumerate(grasps):
+                upper = None if uppers is None else uppers[index]
+                why = reason
+                if upper is None and why is None:
+                    why = "a finger's move onto the outer polygon leaves the free space"
+                results.append(
+                    _result(grasp, lowers[index], upper, tolerance, round_number, samples, why)
+                )
+            advance(1)
+            allowance = min(budget, samples.count + max(max_samples // 4, 1))
+            refined = _refine(boundary, samples, results, tolerance, allowance)
+            if refined is None:
+                break
+            samples = refined
+    return results
+
+
+def _result(
+    grasp: DiscGrasp,
+    lower: CaptureEnd,
+    upper: CaptureEnd | None,
+    tolerance: Fraction,
+    rounds: int,
+    samples: ArcSamples,
+    reason: str | None,
+) -> DiscCapture:
+    if upper is None:
+        return DiscCapture(grasp, lower, None, False, False, rounds, samples.count, reason)
+    if (upper.squared - lower.squared).sign() < 0:
+        raise InvariantError("a disc capture bracket with lower > upper")
+    exact = (upper.squared - lower.squared).sign() == 0
+    width = upper.value - lower.value
+    converged = exact or (width - upper.value * tolerance).sign() <= 0
+    return DiscCapture(grasp, lower, upper, exact, converged, rounds, samples.count, None)
+
+
+# -- the two sweeps ----------------------------------------------------------------------------
+def _lower_ends(
+    boundary: GrownBoundary, inner: GridPolygon, grasps: Sequence[DiscGrasp]
+) -> list[CaptureEnd]:
+    cover = FreeSpaceCover(inner.polygon.ring)
+    pieces = [
+        cover.piece(_locate(cover, grasp.fingers[0]), _locate(cover, grasp.fingers[1]))
+        for grasp in grasps
+    ]
+    levels = _escape_levels(cover, pieces)
+    tower = boundary.tower
+    out = []
+    for grasp, piece in zip(grasps, pieces, strict=True):
+        value, fingers = levels[piece]
+        if (tower(value) - grasp.distance2).sign() > 0:
+            out.append(CaptureEnd(tower(value), "escape", fingers))
+        else:
+            out.append(CaptureEnd(grasp.distance2, "grasp", None))
+    return out
+
+
+def _upper_ends(
+    boundary: GrownBoundary,
+    outer: GridPolygon,
+    grasps: Sequence[DiscGrasp],
+    clear: dict[int, bool],
+) -> list[CaptureEnd | None]:
+    cover = FreeSpaceCover(outer.polygon.ring)
+    moved = [_moved_fingers(outer, grasp, index) for index, grasp in enumerate(grasps)]
+    pieces = [cover.piece(_locate(cover, p), _locate(cover, q)) for p, q in moved]
+    levels = _escape_levels(cover, pieces)
+    tower = boundary.tower
+    out: list[CaptureEnd | None] = []
+    for index, grasp in enumerate(grasps):
+        if not clear.get(index, False):
+            out.append(None)
+            continue
+        (px, py), (qx, qy) = moved[index]
+        candidates = [
+            CaptureEnd(grasp.distance2, "grasp", None),
+            CaptureEnd(tower((px - qx) ** 2 + (py - qy) ** 2), "moved grasp", moved[index]),
+        ]
+        value, fingers = levels[pieces[index]]
+        candidates.append(CaptureEnd(tower(value), "escape", fingers))
+        best = candidates[0]
+        for candidate in candidates[1:]:
+            if (candidate.squared - best.squared).sign() > 0:
+                best = candidate
+        out.append(best)
+    return out
+
+
+def _moved_fingers(outer: GridPolygon, grasp: DiscGrasp, index: int) -> tuple[Point, Point]:
+    first = outer.user_point(outer.marks[("corner", grasp.first)])
+    key = ("corner", grasp.second) if grasp.type == 1 else ("foot", index)
+    return first, outer.user_point(outer.marks[key])
+
+
+def _moves_clear(boundary: GrownBoundary, grasp: DiscGrasp, index: int, outer: GridPolygon) -> bool:
+    p, q = _moved_fingers(outer, grasp, index)
+    return segment_clear(boundary, grasp.fingers[0], p) and segment_clear(
+        boundary, grasp.fingers[1], q
+    )
+
+
+def _escape_levels(
+    cover: FreeSpaceCover, pieces: Sequence[int]
+) -> dict[int, tuple[Fraction, tuple[Point, Point] | None]]:
+    """For each piece, the least level at which its class holds the root's piece (user
+    units, exactly) and the witness of that link. A Kruskal sweep in exact order. O(L log L)."""
+    ring = cover.ring
+    parent = list(range(len(cover.node_values)))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    out: dict[int, tuple[Fraction, tuple[Point, Point] | None]] = {}
+    waiting: dict[int, list[int]] = {}
+    for piece in set(pieces):
+        if piece == cover.root:
+            out[piece] = (Fraction(0), None)
+        else:
+            waiting.setdefault(piece, []).append(piece)
+    root = cover.root
+    for link in exact_order(cover.link_values):
+        if not waiting:
+            break
+        a, b = (find(end) for end in cover.link_ends[link])
+        if a == b:
+            continue
+        top = find(root)
+        if top in (a, b):
+            other = b if a == top else a
+            if other in waiting:
+                value = ring.frame.squared_length(Fraction(*cover.link_values[link]))
+                ends = cover.link_witness(link)
+                fingers = (ring.user_point(*ends[0]), ring.user_point(*ends[1]))
+                for piece in waiting.pop(other):
+                    out[piece] = (value, fingers)
+        parent[b] = a
+        moved = waiting.pop(b, None)
+        if moved:
+            waiting.setdefault(a, []).extend(moved)
+    if waiting:
+        raise InvariantError("a piece of the free space never reaches the diagonal")
+    return out
+
+
+def _locate(cover: FreeSpaceCover, point: SurdPoint | Point) -> int:
+    """A triangle of the cover's free space holding ``point`` (closed), decided exactly;
+    floats only choose the order in which triangles are tried."""
+    tri = cover.triangulation
+    scale = cover.ring.frame.scale
+    px, py = point[0] * scale, point[1] * scale
+    fx, fy = float(px), float(py)
+
+    def gap(t: int) -> float:
+        xs = [tri.xs[v] for v in tri.triangles[t]]
+        ys = [tri.ys[v] for v in tri.triangles[t]]
+        return max(min(xs) - fx, fx - max(xs), 0.0) + max(min(ys) - fy, fy - max(ys), 0.0)
+
+    for t in sorted(range(len(tri.triangles)), key=gap):
+        corners = tri.triangles[t]
+        if all(
+            _sign(
+                (tri.xs[w] - tri.xs[u]) * (py - tri.ys[u])
+                - (tri.ys[w] - tri.ys[u]) * (px - tri.xs[u])
+            )
+            >= 0
+            for u, w in zip(corners, (*corners[1:], corners[0]), strict=True)
+        ):
+            return t
+    raise InvariantError("a finger is in no free-space triangle")
+
+
+def _sign(value: Surd | Fraction | int) -> int:
+    if isinstance(value, Surd):
+        return value.sign()
+    return (value > 0) - (value < 0)
+
+
+# -- the segment checks ------------------------------------------------------------------------
+def segment_clear(boundary: GrownBoundary, a: SurdPoint, target: Point) -> bool:
+    """Whether the segment from ``a`` (a point of the grown boundary, so at distance ``>= r``
+    from the polygon) to the rational ``target`` stays at distance ``>= r`` from every edge,
+    exactly.
+
+    When ``|a - target| < r`` a segment with both ends at distance ``>= r`` from an edge cannot
+    cross it (at a crossing it would need ``r`` on each side), so its distance to the edge is
+    the least of the four end-to-segment distances. Edges farther than ``r + |a - target|``
+    from ``target`` are skipped (rational tests). O(n) exact tests.
+    """
+    tower = boundary.tower
+    r = boundary.radius
+    reach = sum(_upper_abs(a[k] - target[k]) for k in (0, 1))
+    if reach >= r:
+        return False
+    points = boundary.polygon.ring.points
+    n = len(points)
+    for k in range(n):
+        u, w = points[k], points[(k + 1) % n]
+        d2 = _d2_rational(target, u, w)
+        if d2 >= (r + reach) ** 2:
+            continue
+        if d2 < r * r:
+            return False
+        for v in (u, w):
+            if (_d2_to_segment(tower, v, a, target) - r * r).sign() < 0:
+                return False
+    return True
+
+
+def _upper_abs(value: Surd) -> Fraction:
+    low, high = value.enclosure(64)
+    return max(abs(low), abs(high))
+
+
+def _d2_rational(p: Point, a: Point, b: Point) -> Fraction:
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    px, py = p[0] - a[0], p[1] - a[1]
+    t = px * dx + py * dy
+    length2 = dx * dx + dy * dy
+    if t <= 0:
+        return px * px + py * py
+    if t >= length2:
+        return (p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2
+    return (dx * py - dy * px) ** 2 / length2
+
+
+def _d2_to_segment(tower: SqrtTower, v: Point, a: SurdPoint, b: Point) -> Surd:
+    """Squared distance from the rational ``v`` to the segment from the surd ``a`` to ``b``."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    px, py = v[0] - a[0], v[1] - a[1]
+    t = px * dx + py * dy
+    length2 = dx * dx + dy * dy
+    if t.sign() <= 0:
+        return px * px + py * py
+    if (t - length2).sign() >= 0:
+        qx, qy = v[0] - b[0], v[1] - b[1]
+        return tower(qx * qx + qy * qy)
+    cross = dx * py - dy * px
+    return cross * cross / length2
+
+
+# -- refinement ----------------------------------------------------------------------------------
+def _refine(
+    boundary: GrownBoundary,
+    samples: ArcSamples,
+    results: Sequence[DiscCapture],
+    tolerance: Fraction,
+    budget: int,
+) -> ArcSamples | None:
+    """More samples near the bottlenecks of the brackets that are not narrow enough; None when
+    every bracket is, no unconverged bottleneck is near an arc, or ``budget`` samples are
+    in use.
+
+    A chord or tangent chain ``delta`` radians apart is within about ``r delta^2 / 8`` of its
+    arc, so samples near a bottleneck are not spaced closer than an error of a quarter of the
+    tolerance needs. The widest brackets go first; one interval per arc and bottleneck
+    (floats choose where to sample; they decide nothing about the bounds)."""
+    r = boundary.radius
+    targets: list[tuple[float, Point, float]] = []
+    for result in results:
+        if result.converged:
+            continue
+        scale = float(result.upper.value if result.upper is not None else result.lower.value)
+        spacing = math.sqrt(2 * float(tolerance) * scale / float(r))
+        width = float(result.width) / scale if result.width is not None else math.inf
+        for end in (result.lower, result.upper):
+            if end is not None and end.fingers is not None:
+                targets.extend((-width, point, spacing) for point in end.fingers)
+    targets.sort(key=lambda item: item[0])
+    refined = samples
+    for _, point, spacing in targets:
+        if refined.count >= budget:
+            break
+        for index, piece in enumerate(boundary.pieces):
+            if piece.kind != "arc":
+                continue
+            assert piece.centre is not None
+            dx, dy = point[0] - piece.centre[0], point[1] - piece.centre[1]
+            if not r * r / 4 <= dx * dx + dy * dy <= 4 * r * r:
+                continue
+            start, stop = arc_angles(boundary, index)
+            angle = math.atan2(float(dy), float(dx))
+            while angle < start - math.pi:
+                angle += 2 * math.pi
+            position = (angle - start) / (stop - start)
+            if -0.25 <= position <= 1.25:
+                clamped = min(max(position, 0.0), 1.0)
+                refined = refined.refined(index, clamped, spacing, stop - start)
+    return None if refined.positions == samples.positions else refined

@@ -1,0 +1,133 @@
+"""Text and JSON output of the whole-polygon capture brackets of disc grasps (``--global``).
+
+Each bracket end is an exact square root (``exactcap.cages.disc_capture``); text shows the
+correctly rounded value and the exact square when it is short, JSON both in full. The
+order is the disc analysis's, so the output is deterministic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from exactcap.arithmetic.rationals import format_rational
+from exactcap.arithmetic.surds import Surd
+from exactcap.cages.disc_capture import CaptureEnd, DiscCapture
+from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
+from exactcap.geometry.polygon import Point
+
+__all__ = ["LOCAL", "RULE", "attach_captures", "capture_entry", "render_capture_table"]
+
+#: What makes the two ends a bracket, in one line (text and JSON).
+RULE = (
+    "lower = escape level of the grasp on a rational polygon inside the grown one, upper = on "
+    "one around it, reached from the grasp by straight moves checked to stay free"
+)
+#: Why the bracket does not replace a local "not covered" interval.
+LOCAL = (
+    "the capture bracket guarantees caging below lower, not that squeezing ends in this "
+    "grasp, so the local interval stays not covered"
+)
+_SHORT = 40
+
+
+def _fingers(fingers: tuple[Point, Point] | None) -> list[list[str]] | None:
+    if fingers is None:
+        return None
+    return [[format_rational(x), format_rational(y)] for x, y in fingers]
+
+
+def _end(end: CaptureEnd | None) -> dict[str, Any] | None:
+    if end is None:
+        return None
+    value = end.value
+    return {
+        "exact": str(value),
+        "float": float(value),
+        "squared": str(end.squared),
+        "attained_by": end.attained_by,
+    }
+
+
+def capture_entry(capture: DiscCapture) -> dict[str, Any]:
+    """The ``"capture"`` object of one grasp in ``analyse --radius R --global --json``."""
+    width = capture.width
+    return {
+        "lower": _end(capture.lower),
+        "upper": _end(capture.upper),
+        "exact": capture.exact,
+        "converged": capture.converged,
+        "width": None if width is None else float(width),
+        "bottleneck": {
+            "lower": _fingers(capture.lower.fingers),
+            "upper": None if capture.upper is None else _fingers(capture.upper.fingers),
+        },
+        "rounds": capture.rounds,
+        "arc_samples": capture.samples,
+        "reason": capture.reason,
+        "rule": RULE,
+    }
+
+
+def attach_captures(
+    document: dict[str, Any], analysis: DiscAnalysis, captures: Sequence[DiscCapture]
+) -> dict[str, Any]:
+    """Add ``"capture"`` to each squeezing grasp of a :func:`disc_document` (in place)."""
+    by_grasp = {id(c.grasp): c for c in captures}
+    for entry, grasp in zip(document["grasps"], analysis.grasps, strict=True):
+        capture = by_grasp.get(id(grasp))
+        if capture is not None:
+            entry["capture"] = capture_entry(capture)
+            if grasp.interval is None:
+                entry["interval"]["local"] = LOCAL
+    return document
+
+
+def _short(value: Surd) -> str:
+    text = str(value)
+    return text if len(text) <= _SHORT else "(--json)"
+
+
+def _grasp_name(analysis: DiscAnalysis, grasp: DiscGrasp) -> str:
+    second = f"c{grasp.second}" if grasp.type == 1 else f"p{grasp.second}"
+    return f"c{grasp.first}, {second}"
+
+
+def render_capture_table(analysis: DiscAnalysis, captures: Sequence[DiscCapture]) -> str:
+    """The text table printed after the disc report with ``--global``."""
+    if not captures:
+        return "\nWhole polygon: no squeezing grasp to bracket.\n"
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
+    lines = [
+        "",
+        "Whole polygon, capture opening d+ of the disc centres (exact bracket "
+        "lower <= d+ <= upper):",
+        f"  {RULE}",
+        "  #  features  lower        upper        width     lower^2  upper^2",
+    ]
+    for capture in captures:
+        grasp = capture.grasp
+        upper = capture.upper
+        width = capture.width
+        if upper is None:
+            upper_text, upper_sq, width_text = "unknown", "-", "-"
+        else:
+            upper_text = f"{float(upper.value):.10g}"
+            upper_sq = _short(upper.squared)
+            width_text = "0 (exact)" if capture.exact else f"{float(width or 0):.2g}"
+        lines.append(
+            f"  {number[id(grasp)]:<2} {_grasp_name(analysis, grasp):<9} "
+            f"{float(capture.lower.value):<12.10g} {upper_text:<12} {width_text:<9} "
+            f"{_short(capture.lower.squared)}  {upper_sq}"
+        )
+        if capture.reason:
+            lines.append(f"     upper: {capture.reason}")
+        elif not capture.converged:
+            lines.append(
+                f"     not narrower than the tolerance after {capture.rounds} rounds "
+                f"({capture.samples} arc samples)"
+            )
+        if grasp.interval is None:
+            lines.append(f"     local interval: {LOCAL}")
+    lines.append("  (features: c = grown-boundary corner, p = piece, as listed above)")
+    return "\n".join(lines) + "\n"
