@@ -69,6 +69,12 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         ),
     )
     analyse_parser.add_argument(
+        "--full-exact",
+        action="store_true",
+        help="with --radius, print every exact value in full in text (long nested surds are "
+        "otherwise shown rounded, marked ~; JSON always has them)",
+    )
+    analyse_parser.add_argument(
         "--tolerance",
         type=exact_number("--tolerance"),
         default=None,
@@ -95,6 +101,8 @@ def run(arguments: argparse.Namespace) -> int:
     radius = arguments.radius
     if arguments.global_openings and arguments.engine == "float":
         raise InputError("--global needs the exact engine")
+    if arguments.full_exact and radius == 0:
+        raise InputError("--full-exact is for disc fingers (--radius R)")
     if arguments.tolerance is not None and not (radius > 0 and arguments.global_openings):
         raise InputError("--tolerance is for disc fingers with --global (--radius R --global)")
     if arguments.tolerance is not None and not 0 < arguments.tolerance < 1:
@@ -175,7 +183,7 @@ def _run_disc(
             attach_captures(document, analysis, captures)
         sys.stdout.write(dumps(document))
     else:
-        sys.stdout.write(render_disc_report(analysis))
+        sys.stdout.write(render_disc_report(analysis, full_exact=arguments.full_exact))
         if captures is not None:
             from exactcap.reports.disc_capture import render_capture_table
 

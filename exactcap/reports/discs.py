@@ -22,8 +22,18 @@ NOT_COVERED = (
 )
 
 
-def _point(point: SurdPoint) -> str:
-    return f"({point[0]}, {point[1]})"
+#: Exact forms longer than this print as their rounded value in text (full in JSON).
+SHORT_FORM = 60
+
+
+def _form(value: Surd, full: bool) -> str:
+    """The exact form when short (or ``full``), else the correctly rounded value, marked ``~``."""
+    text = str(value)
+    return text if full or len(text) <= SHORT_FORM else f"~{float(value):.10g}"
+
+
+def _point(point: SurdPoint, full: bool = False) -> str:
+    return f"({_form(point[0], full)}, {_form(point[1], full)})"
 
 
 def _approx(value: Surd) -> str:
@@ -46,8 +56,13 @@ def _features(analysis: DiscAnalysis, grasp: DiscGrasp) -> list[str]:
     return [first, boundary.describe_piece(grasp.second)]
 
 
-def render_disc_report(analysis: DiscAnalysis) -> str:
-    """The human-readable report of :func:`exactcap.discs.grasps.analyse_disc`."""
+def render_disc_report(analysis: DiscAnalysis, full_exact: bool = False) -> str:
+    """The human-readable report of :func:`exactcap.discs.grasps.analyse_disc`.
+
+    Exact forms longer than :data:`SHORT_FORM` characters (nested surds can run to thousands)
+    print as their correctly rounded value marked ``~``, unless ``full_exact``; JSON always
+    has them in full."""
+    f = full_exact
     boundary = analysis.boundary
     polygon = boundary.polygon
     reflex = [c for c in boundary.corners if c.reflex]
@@ -59,7 +74,8 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     ]
     for corner in reflex:
         lines.append(
-            f"  corner {corner.index}: {boundary.describe_corner(corner)} at {_point(corner.point)}"
+            f"  corner {corner.index}: {boundary.describe_corner(corner)} "
+            f"at {_point(corner.point, f)}"
         )
     lines.append("")
     if not analysis.grasps:
@@ -67,20 +83,21 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
     for number, grasp in enumerate(analysis.grasps, start=1):
         first, second = _features(analysis, grasp)
         lines.append(f"#{number} type {grasp.type} {grasp.kind}, immobilizing: {first}; {second}")
-        lines.append(f"   fingers {_point(grasp.fingers[0])} and {_point(grasp.fingers[1])}")
+        lines.append(f"   fingers {_point(grasp.fingers[0], f)} and {_point(grasp.fingers[1], f)}")
         distance = boundary.tower.sqrt(grasp.distance2)
         if grasp.interval is not None:
             interval = grasp.interval
-            lines.append(f"   lo = {interval.lo} ~ {_approx(interval.lo)}")
+            lines.append(f"   lo = {_form(interval.lo, f)} ~ {_approx(interval.lo)}")
             lines.append(
-                f"   hi = {interval.hi} ~ {_approx(interval.hi)} (D* at the {interval.attained_by})"
+                f"   hi = {_form(interval.hi, f)} ~ {_approx(interval.hi)} "
+                f"(D* at the {interval.attained_by})"
             )
             lines.append(f"   width ~ {_approx(interval.width)}")
         elif grasp.kind == "squeezing":
-            lines.append(f"   lo = {distance} ~ {_approx(distance)}")
+            lines.append(f"   lo = {_form(distance, f)} ~ {_approx(distance)}")
             lines.append(f"   hi: {NOT_COVERED}")
         else:
-            lines.append(f"   d = {distance} ~ {_approx(distance)}")
+            lines.append(f"   d = {_form(distance, f)} ~ {_approx(distance)}")
     if analysis.others:
         lines.append("")
         lines.append("Other squeezing equilibria (not immobilizing):")
@@ -88,10 +105,10 @@ def render_disc_report(analysis: DiscAnalysis) -> str:
         first, second = (_feature(analysis, f) for f in other.features)
         distance = boundary.tower.sqrt(other.distance2)
         if other.family is not None:
-            where = " | ".join(f"{_point(a)}-{_point(b)}" for a, b in other.family)
+            where = " | ".join(f"{_point(a, f)}-{_point(b, f)}" for a, b in other.family)
         else:
             assert other.fingers is not None
-            where = f"{_point(other.fingers[0])}, {_point(other.fingers[1])}"
+            where = f"{_point(other.fingers[0], f)}, {_point(other.fingers[1], f)}"
         lines.append(f"  type {other.type}: {first}; {second}: {where}; d ~ {_approx(distance)}")
     squeezing = [g for g in analysis.grasps if g.kind == "squeezing"]
     lines.append("")

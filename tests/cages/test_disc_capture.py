@@ -222,3 +222,31 @@ def test_segment_check_is_exact() -> None:
     assert segment_clear(boundary, start, (Fraction(6), Fraction(-3, 5)))
     assert not segment_clear(boundary, start, (Fraction(6), Fraction(-2, 5)))
     assert not segment_clear(boundary, start, (Fraction(6), Fraction(-2)))  # too long
+
+
+def test_cli_global_disc_text_and_json(capsys, tmp_path) -> None:
+    """The table and the documented JSON keys; long nested surds print rounded in text
+    unless --full-exact, in full in JSON."""
+    import json
+
+    from exactcap.cli import main
+    from tests.helpers import ROOT
+
+    notched = str(ROOT / "examples" / "notched-rectangle.json")
+    assert main(["analyse", notched, "--radius", "1/10", "--global"]) == 0
+    text = capsys.readouterr().out
+    assert "lower <= d+ <= upper" in text and "961/25  961/25" in text
+    assert main(["analyse", notched, "--radius", "2", "--global", "--json"]) == 0
+    (grasp,) = json.loads(capsys.readouterr().out)["grasps"]
+    capture = grasp["capture"]
+    assert capture["exact"] and capture["lower"]["exact"] == capture["upper"]["exact"] == "10"
+    assert set(capture) >= {"lower", "upper", "exact", "bottleneck", "width", "rule"}
+    assert grasp["interval"]["hi"] is None and "local" in grasp["interval"]
+    fork = str(ROOT / "examples" / "fork.json")
+    assert main(["analyse", fork, "--radius", "1/4"]) == 0
+    short = capsys.readouterr().out
+    assert "~9.245236642" in short and max(len(line) for line in short.splitlines()) < 300
+    assert main(["analyse", fork, "--radius", "1/4", "--full-exact"]) == 0
+    assert "sqrt(331157/8836" in capsys.readouterr().out
+    assert main(["analyse", fork, "--radius", "1/4", "--json"]) == 0
+    assert "sqrt(331157/8836" in capsys.readouterr().out
