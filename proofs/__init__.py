@@ -15,6 +15,7 @@ from proofs import (
     cone,
     convex_convex,
     convex_escape,
+    disc_bracket,
     dstar_bound,
     endpoints,
     grown_boundary,
@@ -34,4 +35,5 @@ MODULES = (
     grown_boundary,
     capture_pieces,
     cage_certificate,
+    disc_bracket,
 )
