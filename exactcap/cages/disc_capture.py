@@ -55,6 +55,7 @@ from exactcap.cages.disc_chains import (
     arc_angles,
     build_inner,
     build_outer,
+    point_segment_d2,
 )
 from exactcap.cages.merge_tree import exact_order
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
@@ -370,7 +371,7 @@ def segment_clear(boundary: GrownBoundary, a: SurdPoint, target: Point) -> bool:
     n = len(points)
     for k in range(n):
         u, w = points[k], points[(k + 1) % n]
-        d2 = _d2_rational(target, u, w)
+        d2 = point_segment_d2(target, u, w)
         if d2 >= (r + reach) ** 2:
             continue
         if d2 < r * r:
@@ -384,18 +385,6 @@ def segment_clear(boundary: GrownBoundary, a: SurdPoint, target: Point) -> bool:
 def _upper_abs(value: Surd) -> Fraction:
     low, high = value.enclosure(64)
     return max(abs(low), abs(high))
-
-
-def _d2_rational(p: Point, a: Point, b: Point) -> Fraction:
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    px, py = p[0] - a[0], p[1] - a[1]
-    t = px * dx + py * dy
-    length2 = dx * dx + dy * dy
-    if t <= 0:
-        return px * px + py * py
-    if t >= length2:
-        return (p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2
-    return (dx * py - dy * px) ** 2 / length2
 
 
 def _d2_to_segment(tower: SqrtTower, v: Point, a: SurdPoint, b: Point) -> Surd:

@@ -56,6 +56,7 @@ __all__ = [
 ]
 
 GridPoint = tuple[int, int]
+RationalPoint = tuple[Fraction, Fraction] | GridPoint
 #: ``("vertex", ring vertex)`` or ``("edge", ring edge)``: a convex part of ``G``.
 Feature = tuple[str, int]
 _EPS_BITS = 52  # junctions move by r 2^-52
@@ -380,8 +381,8 @@ def _ring_grid(boundary: GrownBoundary, scale: int) -> list[GridPoint]:
     return [(int(x * scale), int(y * scale)) for x, y in boundary.polygon.ring.points]
 
 
-def point_segment_d2(p: GridPoint, a: GridPoint, b: GridPoint) -> Fraction:
-    """Squared distance from ``p`` to segment ``ab``, exactly."""
+def point_segment_d2(p: RationalPoint, a: RationalPoint, b: RationalPoint) -> Fraction:
+    """Squared distance from ``p`` to segment ``ab``, exactly (grid integers or Fractions)."""
     dx, dy = b[0] - a[0], b[1] - a[1]
     px, py = p[0] - a[0], p[1] - a[1]
     t = px * dx + py * dy
