@@ -32,7 +32,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["Enclosed", "lower_bounds", "possibly_positive", "possibly_zero", "upper_bounds"]
+__all__ = [
+    "Enclosed",
+    "lower_bounds",
+    "nearest_double",
+    "possibly_positive",
+    "possibly_zero",
+    "upper_bounds",
+]
 
 _U = 2.0**-53
 _GROW = 1.0 + 8 * _U
@@ -41,7 +48,7 @@ _TINY = 5e-324
 Floats = NDArray[np.float64]
 
 
-def _double(value: Any) -> float:
+def nearest_double(value: Any) -> float:
     """The correctly rounded double of an exact number (``float`` rounds ints, Fractions and
     surds to nearest); infinity when it is too large for a double."""
     try:
@@ -60,7 +67,7 @@ class Enclosed:
     @classmethod
     def of(cls, numbers: Iterable[Any]) -> Enclosed:
         """The correctly rounded doubles of exact numbers (ints, Fractions, surds), bounded."""
-        return cls.of_doubles(np.array([_double(x) for x in numbers], dtype=np.float64))
+        return cls.of_doubles(np.array([nearest_double(x) for x in numbers], dtype=np.float64))
 
     def take(self, index: Any) -> Enclosed:
         """The elements at ``index`` (numpy indexing, broadcasting as numpy does)."""

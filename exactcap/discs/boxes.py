@@ -29,6 +29,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from exactcap.arithmetic.float_filter import nearest_double
+
 __all__ = ["EdgeBoxes", "box_arrays", "down_up", "meeting_pairs", "rounded_point"]
 
 Floats = NDArray[np.float64]
@@ -36,22 +38,15 @@ _SHRINK = 1.0 - 2.0**-50
 _GROW = 1.0 + 2.0**-50
 
 
-def _double(value: Any) -> float:
-    try:
-        return float(value)
-    except OverflowError:
-        return math.inf if value > 0 else -math.inf
-
-
 def down_up(value: Any) -> tuple[float, float]:
     """Doubles ``lo <= value <= hi``: the neighbours of the correctly rounded double."""
-    nearest = _double(value)
+    nearest = nearest_double(value)
     return math.nextafter(nearest, -math.inf), math.nextafter(nearest, math.inf)
 
 
 def rounded_point(point: tuple[Any, Any]) -> tuple[float, float]:
     """The correctly rounded doubles of a point: equal points give equal keys."""
-    return _double(point[0]), _double(point[1])
+    return nearest_double(point[0]), nearest_double(point[1])
 
 
 def box_arrays(boxes: Sequence[tuple[float, float, float, float]]) -> Floats:

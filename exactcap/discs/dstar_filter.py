@@ -25,6 +25,7 @@ from typing import Any, Literal
 import numpy as np
 
 from exactcap.arithmetic.float_filter import Enclosed, lower_bounds, upper_bounds
+from exactcap.discs.boxes import rounded_point
 
 __all__ = ["Candidate", "PointDoubles", "possibly_least", "possibly_least_each"]
 
@@ -46,15 +47,8 @@ class PointDoubles:
     def __call__(self, point: tuple[Any, Any]) -> tuple[float, float]:
         hit = self._cache.get(id(point))
         if hit is None:
-            hit = self._cache[id(point)] = (point, _double(point[0]), _double(point[1]))
+            hit = self._cache[id(point)] = (point, *rounded_point(point))
         return hit[1], hit[2]
-
-
-def _double(value: Any) -> float:
-    try:
-        return float(value)
-    except OverflowError:
-        return math.inf if value > 0 else -math.inf
 
 
 def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[bool]:
