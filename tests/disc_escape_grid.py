@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from tests.escape_grid import EscapeGrid
+from tests.escape_grid import EscapeGrid, _orient
 from tests.helpers import Point
 
 
@@ -34,11 +34,6 @@ def _point_segment_d2(p: Point, a: Point, b: Point) -> Fraction:
     if t >= length2:
         return (p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2
     return (dx * py - dy * px) ** 2 / length2
-
-
-def _orient(a: Point, b: Point, c: Point) -> int:
-    value = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-    return (value > 0) - (value < 0)
 
 
 def _segment_d2(a: Point, b: Point, c: Point, d: Point) -> Fraction:
@@ -91,9 +86,7 @@ class DiscEscapeGrid(EscapeGrid):
             self.moves.append(
                 (np.array(sources, dtype=np.int64), np.array(targets, dtype=np.int64))
             )
-        coordinates = np.array([[float(x), float(y)] for x, y in self.points])
-        difference = coordinates[:, None, :] - coordinates[None, :, :]
-        self.distance2 = np.einsum("ijk,ijk->ij", difference, difference)
+        self.distance2 = self._distance_table()
 
     def nearest_free(self, point: tuple[float, float]) -> Point:
         """The free grid point nearest to ``point`` (a start for the search)."""

@@ -111,9 +111,13 @@ class EscapeGrid:
             self.moves.append(
                 (np.array(sources, dtype=np.int64), np.array(targets, dtype=np.int64))
             )
+        self.distance2 = self._distance_table()
+
+    def _distance_table(self) -> np.ndarray[Any, Any]:
+        """Squared distances between every two grid points, in floats (for openings)."""
         coordinates = np.array([[float(x), float(y)] for x, y in self.points])
         difference = coordinates[:, None, :] - coordinates[None, :, :]
-        self.distance2 = np.einsum("ijk,ijk->ij", difference, difference)
+        return np.einsum("ijk,ijk->ij", difference, difference)
 
     def escapes(self, start: tuple[Point, Point], opening: float) -> bool:
         """Whether the fingers can go from ``start`` (two grid points) to the diagonal."""
