@@ -1,10 +1,12 @@
 """Nothing exactcap writes is ever left truncated: ``certify`` and ``batch`` killed at random.
 
-Each command is started 20 times and killed with SIGKILL (the whole process group) after a
-random delay spread over its run time. After every kill, each output file is absent, the
-old file, or complete and valid: a certificate that parses and verifies; a batch output
-byte for byte the uninterrupted run's, its ``.partial`` journal a prefix of it (a torn last
-line allowed, as the resume drops it). Only hidden temporary files (``.NAME.*``), which a
+Each command is started 20 times and killed with SIGKILL (the whole process group), some
+runs after a random delay spread over its run time, others the moment a polled file shows
+the writer at a chosen step (so the outcome does not hang on the machine's speed). After
+every kill, each output file is absent, the old file, or complete and valid: a certificate
+that parses and verifies; a batch output byte for byte the uninterrupted run's, its
+``.partial`` journal a prefix of it (a torn last line allowed, as the resume drops it).
+Only hidden temporary files (``.NAME.*``), which a
 killed process cannot remove, may be left beside them.
 """
 
@@ -71,16 +73,24 @@ def test_certify_killed_at_random(tmp_path: Path) -> None:
     rng = random.Random(15)
     seen = {"old": 0, "new": 0}
 
-    def changed() -> bool:  # the output no longer holds the old bytes: its writer has begun
+    def writing() -> bool:  # a temporary certificate exists: the writer is mid-write
+        return any(p.name.startswith(".c.json.") for p in tmp_path.iterdir())
+
+    def changed() -> bool:  # the output no longer holds the old bytes: it has been renamed
         with contextlib.suppress(OSError):
             return (tmp_path / "c.json").read_bytes() != old
         return True
 
-    for run in range(RUNS):
+    # a third of the runs die at a random moment; a third the moment the temporary file
+    # appears (before the rename, so both sides of it are observed on any machine, however
+    # fast or loaded); a third the moment the output changes (just after the rename)
+    modes: list[tuple[float, Callable[[], bool] | None]] = [
+        (rng.uniform(0.2, 1.2), None) if run % 3 == 0 else (20.0, (writing, changed)[run % 3 - 1])
+        for run in range(RUNS)
+    ]
+    for factor, trigger in modes:
         (tmp_path / "c.json").write_bytes(old)
-        # half the runs die at a random moment, half the moment the output starts to change
-        trigger = changed if run % 2 else None
-        _kill_after(command, rng.uniform(0.5, 1.1) * duration, tmp_path, trigger)
+        _kill_after(command, factor * duration, tmp_path, trigger)
         data = (tmp_path / "c.json").read_bytes()
         if data == old:
             seen["old"] += 1
