@@ -2,11 +2,13 @@
 
 An :class:`Enclosed` array holds doubles ``value`` and bounds ``bound`` with ``|value - x| <=
 bound`` for the exact real numbers ``x`` that the same formula gives on the exact inputs. It
-serves one purpose: *skipping* candidates whose exact test is certain to fail (a cone test
-whose cross product is provably ``<= 0``, a box provably farther than the radius), so that
-exact arithmetic runs only on the few candidates that may pass. It never decides a result:
-a candidate it keeps goes through the unchanged exact test, and it keeps every candidate
-it cannot rule out (NaN, overflow and infinite bounds all keep).
+serves one purpose: *skipping* exact tests whose outcome it proves. Mostly candidates whose
+exact test is certain to fail (a cone test whose cross product is provably ``<= 0``, a box
+provably farther than the radius), so that exact arithmetic runs only on the few candidates
+that may pass; and, where a caller asks (:func:`certainly_positive`), tests certain to pass.
+It decides nothing it cannot prove: a candidate it keeps goes through the unchanged exact
+test unless every strict condition of it is proven, and it keeps every candidate it cannot
+rule out (NaN, overflow and infinite bounds all keep, and are never certain).
 
 The bounds follow the standard model ``fl(a op b) = (a op b)(1 + d), |d| <= u = 2**-53``
 (Higham, *Accuracy and Stability of Numerical Algorithms*, ch. 2): for ``a + b``,
@@ -34,6 +36,7 @@ from numpy.typing import NDArray
 
 __all__ = [
     "Enclosed",
+    "certainly_positive",
     "lower_bounds",
     "nearest_double",
     "possibly_positive",
@@ -122,6 +125,11 @@ def _rounding_bound(value: Floats) -> Floats:
 def possibly_positive(x: Enclosed) -> NDArray[np.bool_]:
     """False only where the exact number is certainly ``<= 0`` (unknown keeps: True)."""
     return ~(upper_bounds(x) <= 0)
+
+
+def certainly_positive(x: Enclosed) -> NDArray[np.bool_]:
+    """True only where the exact number is certainly ``> 0`` (unknown: False)."""
+    return lower_bounds(x) > 0
 
 
 def possibly_zero(x: Enclosed) -> NDArray[np.bool_]:

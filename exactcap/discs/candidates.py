@@ -8,6 +8,11 @@ dropped only when one of its strict conditions is *certainly* false. The exact t
 runs, unchanged, on the pairs kept, in the same order as the full double loop, so the result
 is identical; the filter only decides what need not be computed.
 
+The other way round, a pair whose strict conditions are all *certainly* true (every lower
+bound ``> 0``) is marked ``certain``: its exact test would pass, so the caller may skip it
+(:mod:`exactcap.discs.equilibria` does; the type-1 and type-2 tests, which also build the
+grasp's interval, run exactly). Exact ties (a zero cross product) are never certain.
+
 The conditions mirrored (each strict, ``> 0``, so a pair is dropped when the quantity is
 certainly ``<= 0``): type 1, the four cross products of the cone tests for the squeezing
 and (when asked for) the stretching orientation; type 2, the inner side, the foot inside the
@@ -28,14 +33,72 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from exactcap.arithmetic.float_filter import Enclosed, possibly_positive, possibly_zero
+from exactcap.arithmetic.float_filter import (
+    Enclosed,
+    certainly_positive,
+    possibly_positive,
+    possibly_zero,
+)
 from exactcap.discs.grown import GrownBoundary, GrownCorner, GrownPiece
 from exactcap.discs.predicates import cone
 
-__all__ = ["FeatureFloats", "arc_corner_pairs", "piece_pairs", "type1_pairs", "type2_pairs"]
+__all__ = [
+    "FeatureFloats",
+    "Kept",
+    "arc_corner_pairs",
+    "piece_pairs",
+    "type1_pairs",
+    "type2_pairs",
+]
 
 Mask = NDArray[np.bool_]
 Pairs = list[tuple[int, int]]
+
+
+@dataclass(frozen=True)
+class Kept:
+    """The pairs a filter keeps, in row order, and for each whether it certainly passes."""
+
+    pairs: Pairs
+    certain: list[bool]
+
+
+@dataclass(frozen=True)
+class _Test:
+    """A strict condition over a grid of pairs: where it may hold, where it certainly does."""
+
+    possible: Mask
+    certain: Mask
+
+    @classmethod
+    def exactly(cls, mask: Mask) -> _Test:
+        """A condition known exactly (the pieces' kinds)."""
+        return cls(mask, mask)
+
+    def __and__(self, other: _Test) -> _Test:
+        return _Test(self.possible & other.possible, self.certain & other.certain)
+
+    def __or__(self, other: _Test) -> _Test:
+        """Either condition; for conditions on disjoint sets of pairs (different kinds)."""
+        return _Test(self.possible | other.possible, self.certain | other.certain)
+
+    def upper_triangle(self) -> _Test:
+        return _Test(np.triu(self.possible, 1), np.triu(self.certain, 1))
+
+    def kept(self) -> Kept:
+        rows, columns = np.nonzero(self.possible)
+        certain = self.certain[rows, columns]
+        return Kept(list(zip(rows.tolist(), columns.tolist(), strict=True)), certain.tolist())
+
+
+def _positive(x: Enclosed) -> _Test:
+    return _Test(possibly_positive(x), certainly_positive(x))
+
+
+def _zero(x: Enclosed) -> _Test:
+    """An exact zero is never certain in floats."""
+    possible = possibly_zero(x)
+    return _Test(possible, np.zeros_like(possible))
 
 
 @dataclass(frozen=True)
@@ -126,28 +189,38 @@ def _from_centre(piece: GrownPiece, point: tuple[Any, Any]) -> tuple[Any, Any]:
     return (point[0] - piece.centre[0], point[1] - piece.centre[1])
 
 
-def _inside(first: _Vectors, second: _Vectors, w: _Vectors) -> Mask:
-    """May ``w`` be strictly inside the cone from ``first`` to ``second``?"""
-    return possibly_positive(_cross(first, w)) & possibly_positive(_cross(w, second))
+def _inside(first: _Vectors, second: _Vectors, w: _Vectors) -> _Test:
+    """Is ``w`` strictly inside the cone from ``first`` to ``second``?"""
+    return _positive(_cross(first, w)) & _positive(_cross(w, second))
 
 
-def _pairs(mask: Mask) -> Pairs:
-    rows, columns = np.nonzero(mask)
-    return list(zip(rows.tolist(), columns.tolist(), strict=True))
-
-
-def type1_pairs(floats: FeatureFloats, include_stretching: bool) -> Pairs:
+def type1_pairs(floats: FeatureFloats, include_stretching: bool) -> tuple[Pairs, list[str | None]]:
     """Positions ``(i, j)``, ``i < j``, in ``floats.corners`` that may form a type-1 grasp
-    (squeezing, or stretching when ``include_stretching``), row by row. O(c^2)."""
+    (squeezing, or stretching when ``include_stretching``), row by row, each with the kind it
+    certainly has (None when the exact test must tell). O(c^2).
+
+    At most one kind holds: a reflex corner's cone spans under half a turn, so it cannot
+    hold both ``mn`` and ``-mn`` strictly inside."""
     m, n = floats.point.take(_ROW), floats.point.take(_COLUMN)
     mn = n - m
     nm = -mn
     a_m, b_m = floats.cone_first.take(_ROW), floats.cone_second.take(_ROW)
     a_n, b_n = floats.cone_first.take(_COLUMN), floats.cone_second.take(_COLUMN)
-    mask = _inside(a_m, b_m, mn) & _inside(a_n, b_n, nm)
+    squeezing = (_inside(a_m, b_m, mn) & _inside(a_n, b_n, nm)).upper_triangle()
+    kept = squeezing
     if include_stretching:
-        mask |= _inside(a_m, b_m, nm) & _inside(a_n, b_n, mn)
-    return _pairs(np.triu(mask, 1))
+        stretching = (_inside(a_m, b_m, nm) & _inside(a_n, b_n, mn)).upper_triangle()
+        kept = squeezing | stretching
+    rows, columns = np.nonzero(kept.possible)
+    sure_squeezing = squeezing.certain[rows, columns].tolist()
+    sure_stretching = (
+        stretching.certain[rows, columns].tolist() if include_stretching else [False] * len(rows)
+    )
+    kinds: list[str | None] = [
+        "squeezing" if a else "stretching" if b else None
+        for a, b in zip(sure_squeezing, sure_stretching, strict=True)
+    ]
+    return list(zip(rows.tolist(), columns.tolist(), strict=True)), kinds
 
 
 def type2_pairs(floats: FeatureFloats) -> Pairs:
@@ -160,61 +233,63 @@ def type2_pairs(floats: FeatureFloats) -> Pairs:
     t = _dot(am, d)
     extent = _dot(floats.end.take(_COLUMN) - a, d)
     outward = -d.rotated()  # (d_y, -d_x)
-    mask = (
-        floats.is_edge[None, :]
-        & possibly_positive(_cross(d, am))
-        & possibly_positive(t)
-        & possibly_positive(extent - t)
+    test = (
+        _Test.exactly(np.broadcast_to(floats.is_edge[None, :], t.value.shape))
+        & _positive(_cross(d, am))
+        & _positive(t)
+        & _positive(extent - t)
         & _inside(floats.cone_first.take(_ROW), floats.cone_second.take(_ROW), outward)
     )
-    return _pairs(mask)
+    return test.kept().pairs
 
 
-def _within_arcs(floats: FeatureFloats, index: Any, w: _Vectors) -> Mask:
-    """May direction ``w`` from each arc's centre point strictly inside the arc?"""
+def _within_arcs(floats: FeatureFloats, index: Any, w: _Vectors) -> _Test:
+    """Does direction ``w`` from each arc's centre point strictly inside the arc?"""
     return _inside(floats.first.take(index), floats.last.take(index), w)
 
 
-def piece_pairs(floats: FeatureFloats) -> Pairs:
-    """Piece indices ``(i, j)``, ``i < j``, that may form a type 3, 4 or 6 equilibrium. O(p^2)."""
+def piece_pairs(floats: FeatureFloats) -> Kept:
+    """Piece indices ``(i, j)``, ``i < j``, that may form a type 3, 4 or 6 equilibrium, and
+    which certainly do (never type 3: parallel is an exact zero). O(p^2)."""
     arc, edge = floats.is_arc, floats.is_edge
     d_i, d_j = floats.direction.take(_ROW), floats.direction.take(_COLUMN)
     edges = (
-        (edge[:, None] & edge[None, :])
-        & possibly_zero(_cross(d_i, d_j))
-        & possibly_positive(-_dot(d_i, d_j))
-        & possibly_positive(_cross(d_i, floats.start.take(_COLUMN) - floats.start.take(_ROW)))
+        _Test.exactly(edge[:, None] & edge[None, :])
+        & _zero(_cross(d_i, d_j))
+        & _positive(-_dot(d_i, d_j))
+        & _positive(_cross(d_i, floats.start.take(_COLUMN) - floats.start.take(_ROW)))
     )
     c_i, c_j = floats.centre.take(_ROW), floats.centre.take(_COLUMN)
     w = c_i - c_j
-    arcs = (arc[:, None] & arc[None, :]) & _within_arcs(floats, _ROW, w)
-    arcs &= _within_arcs(floats, _COLUMN, -w)
+    arcs = _Test.exactly(arc[:, None] & arc[None, :]) & _within_arcs(floats, _ROW, w)
+    arcs = arcs & _within_arcs(floats, _COLUMN, -w)
     # Arc i with edge j, and arc j with edge i: the same test with the roles swapped.
-    arc_edge = (arc[:, None] & edge[None, :]) & _arc_edge(floats, _ROW, _COLUMN)
-    edge_arc = (edge[:, None] & arc[None, :]) & _arc_edge(floats, _COLUMN, _ROW)
-    return _pairs(np.triu(edges | arcs | arc_edge | edge_arc, 1))
+    arc_edge = _Test.exactly(arc[:, None] & edge[None, :]) & _arc_edge(floats, _ROW, _COLUMN)
+    edge_arc = _Test.exactly(edge[:, None] & arc[None, :]) & _arc_edge(floats, _COLUMN, _ROW)
+    return (edges | arcs | arc_edge | edge_arc).upper_triangle().kept()
 
 
-def _arc_edge(floats: FeatureFloats, arc: Any, edge: Any) -> Mask:
+def _arc_edge(floats: FeatureFloats, arc: Any, edge: Any) -> _Test:
     d = floats.direction.take(edge)
     start = floats.start.take(edge)
     offset = floats.centre.take(arc) - start
     t = _dot(offset, d)
     extent = _dot(floats.end.take(edge) - start, d)
     return (
-        possibly_positive(_cross(d, offset))
-        & possibly_positive(t)
-        & possibly_positive(extent - t)
+        _positive(_cross(d, offset))
+        & _positive(t)
+        & _positive(extent - t)
         & _within_arcs(floats, arc, d.rotated())
     )
 
 
-def arc_corner_pairs(floats: FeatureFloats) -> Pairs:
-    """``(arc index, corner position)`` that may form a type-5 equilibrium, row by row. O(p c)."""
+def arc_corner_pairs(floats: FeatureFloats) -> Kept:
+    """``(arc index, corner position)`` that may form a type-5 equilibrium, row by row, and
+    which certainly do. O(p c)."""
     w = floats.centre.take(_ROW) - floats.point.take(_COLUMN)
-    mask = (
-        floats.is_arc[:, None]
+    test = (
+        _Test.exactly(np.broadcast_to(floats.is_arc[:, None], w.x.value.shape))
         & _within_arcs(floats, _ROW, w)
         & _inside(floats.cone_first.take(_COLUMN), floats.cone_second.take(_COLUMN), w)
     )
-    return _pairs(mask)
+    return test.kept()

@@ -14,12 +14,18 @@ attained by the same first candidate.
 A ray candidate whose direction test (``(point - origin) . u <= 0``) the floats cannot
 decide is enclosed by ``[0, inf]``: kept.
 
+The same enclosures bound ``D*^2`` by ``[least lower bound, least upper bound]``; with the
+fingers' squared distance ``|mn|^2`` enclosed from their doubles, :func:`least_candidates`
+bounds each grasp's width ``D* - |mn|`` (square roots rounded outwards, one ulp each), so
+grasps can be ranked without building their intervals.
+
 Complexity: O(k) float operations for ``k`` candidates, plus one rounding per new point.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
@@ -27,7 +33,14 @@ import numpy as np
 from exactcap.arithmetic.float_filter import Enclosed, lower_bounds, upper_bounds
 from exactcap.discs.boxes import rounded_point
 
-__all__ = ["Candidate", "PointDoubles", "possibly_least", "possibly_least_each"]
+__all__ = [
+    "Candidate",
+    "Least",
+    "PointDoubles",
+    "least_candidates",
+    "possibly_least",
+    "possibly_least_each",
+]
 
 #: ``(kind, point, origin, u)``: the squared distance from ``point`` to the ray (``"ray"``)
 #: or line (``"line"``) through ``origin`` along ``u``.
@@ -51,6 +64,45 @@ class PointDoubles:
         return hit[1], hit[2]
 
 
+@dataclass(frozen=True)
+class Least:
+    """One grasp's candidates that may be the least, and certified bounds of its width."""
+
+    kept: list[bool]
+    width_bounds: tuple[float, float]
+
+
+def least_candidates(
+    groups: list[list[Candidate]],
+    fingers: list[tuple[tuple[Any, Any], tuple[Any, Any]]],
+    doubles: PointDoubles,
+) -> list[Least]:
+    """For each grasp (its candidates and fingers): :func:`possibly_least_each` and bounds
+    ``lower <= D* - |mn| <= upper`` (``-inf``/``inf`` where unknown). O(total)."""
+    kept, low, high = _least_each(groups, doubles)
+    if not groups:
+        return []
+    rows = [(*doubles(m), *doubles(n)) for m, n in fingers]
+    table = np.array(rows, dtype=np.float64).reshape(len(fingers), 4)
+    mx, my, nx, ny = (Enclosed.of_doubles(table[:, k]) for k in range(4))
+    dx, dy = mx - nx, my - ny
+    mn2 = dx * dx + dy * dy
+    with np.errstate(all="ignore"):
+        up, down = math.inf, -math.inf
+        hi_low = np.nextafter(np.sqrt(np.maximum(low, 0.0)), down)
+        hi_high = np.nextafter(np.sqrt(high), up)
+        lo_low = np.nextafter(np.sqrt(np.maximum(lower_bounds(mn2), 0.0)), down)
+        lo_high = np.nextafter(np.sqrt(upper_bounds(mn2)), up)
+        width_low = np.nextafter(hi_low - lo_high, down)
+        width_high = np.nextafter(hi_high - lo_low, up)
+    width_low = np.where(np.isnan(width_low), -math.inf, width_low)
+    width_high = np.where(np.isnan(width_high), math.inf, width_high)
+    return [
+        Least(k, (a, b))
+        for k, a, b in zip(kept, width_low.tolist(), width_high.tolist(), strict=True)
+    ]
+
+
 def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[bool]:
     """For each candidate, whether it may be the least (see the module docstring). O(k)."""
     return possibly_least_each([candidates], doubles)[0]
@@ -58,18 +110,29 @@ def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[b
 
 def possibly_least_each(groups: list[list[Candidate]], doubles: PointDoubles) -> list[list[bool]]:
     """:func:`possibly_least` for each group, in one pass over all candidates. O(total)."""
+    return _least_each(groups, doubles)[0]
+
+
+def _least_each(
+    groups: list[list[Candidate]], doubles: PointDoubles
+) -> tuple[list[list[bool]], Any, Any]:
+    """The kept masks, and per group the least lower and least upper bound (``inf`` for an
+    empty group)."""
     sizes = [len(group) for group in groups]
     flat = [candidate for group in groups for candidate in group]
+    least_low = np.full(len(groups), math.inf)
+    least_high = np.full(len(groups), math.inf)
     if not flat:
-        return [[] for _ in groups]
+        return [[] for _ in groups], least_low, least_high
     low, high = _enclosures(flat, doubles)
     starts = np.cumsum([0, *sizes[:-1]])
     nonempty = np.array(sizes) > 0
-    least_high = np.full(len(groups), math.inf)
+    least_low[nonempty] = np.minimum.reduceat(low, starts[nonempty])
     least_high[nonempty] = np.minimum.reduceat(high, starts[nonempty])
     threshold = np.repeat(least_high, sizes)
     kept: list[bool] = (~(low > threshold)).tolist()
-    return [kept[start : start + size] for start, size in zip(starts.tolist(), sizes, strict=True)]
+    masks = [kept[start : start + size] for start, size in zip(starts.tolist(), sizes, strict=True)]
+    return masks, least_low, least_high
 
 
 def _enclosures(candidates: list[Candidate], doubles: PointDoubles) -> tuple[Any, Any]:

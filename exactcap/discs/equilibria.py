@@ -14,13 +14,14 @@ proportional to the pairs kept.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from dataclasses import dataclass
+import functools
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
-from exactcap.discs.candidates import FeatureFloats, arc_corner_pairs, piece_pairs
+from exactcap.discs.candidates import FeatureFloats, Kept, arc_corner_pairs, piece_pairs
 from exactcap.discs.grown import GrownBoundary, GrownCorner
 from exactcap.discs.predicates import (
     Coordinate,
@@ -34,11 +35,27 @@ from exactcap.discs.predicates import (
 )
 from exactcap.progress import task
 
-__all__ = ["DiscEquilibrium", "Feature", "Segment", "distance2", "other_equilibria", "stepping"]
+__all__ = [
+    "Construction",
+    "DiscEquilibrium",
+    "Feature",
+    "Segment",
+    "distance2",
+    "other_equilibria",
+    "stepping",
+]
 
 
 Feature = tuple[Literal["corner", "piece"], int]
 Segment = tuple[SurdPoint, SurdPoint]
+
+
+class Construction(NamedTuple):
+    """An equilibrium's exact values: the fingers (or, type 3, the family) and ``|mn|^2``."""
+
+    fingers: tuple[SurdPoint, SurdPoint] | None
+    family: tuple[Segment, Segment] | None
+    distance2: Surd
 
 
 @dataclass(frozen=True)
@@ -49,20 +66,47 @@ class DiscEquilibrium:
     holds the overlapping parts the fingers can slide along, ``fingers`` is None), type 4
     an arc and an offset edge, type 5 an arc and a corner, type 6 two arcs (the convex
     vertices of the arcs are the contacts; the finger centres sit on the line through them).
+
+    The exact values are built by ``build`` on first access and kept: the equilibrium is
+    decided without them, and a type-5 finger costs a nested square root, so an analysis
+    builds only what its reader looks at. Equal when type and features are (they determine
+    the values). The checker's runs, which record every sign in order, build at once.
     """
 
     type: int
     features: tuple[Feature, Feature]
-    fingers: tuple[SurdPoint, SurdPoint] | None
-    family: tuple[Segment, Segment] | None
-    distance2: Surd
+    build: Callable[[], Construction] = field(compare=False, repr=False)
+    _built: list[Construction] = field(default_factory=list, init=False, compare=False, repr=False)
+
+    def construction(self) -> Construction:
+        """The exact values, built once."""
+        if not self._built:
+            self._built.append(self.build())
+        return self._built[0]
+
+    @property
+    def fingers(self) -> tuple[SurdPoint, SurdPoint] | None:
+        """The finger centres (None for type 3)."""
+        return self.construction().fingers
+
+    @property
+    def family(self) -> tuple[Segment, Segment] | None:
+        """Type 3: the overlapping parts of the two offset edges (else None)."""
+        return self.construction().family
+
+    @property
+    def distance2(self) -> Surd:
+        """The squared distance of the finger centres."""
+        return self.construction().distance2
 
 
 def other_equilibria(
     boundary: GrownBoundary, floats: FeatureFloats | None
 ) -> list[DiscEquilibrium]:
     """Squeezing types 3-6, in boundary order. O(p^2 + c p) exact tests, or only those of the
-    pairs ``floats`` cannot rule out."""
+    pairs ``floats`` cannot rule out (none for the pairs it proves: their tests pass).
+
+    Without ``floats`` (the checker's runs) every value is built at once, in its scope."""
     pieces = boundary.pieces
     count = len(pieces)
     corners = [c for c in boundary.corners if c.reflex]
@@ -71,29 +115,37 @@ def other_equilibria(
     if floats is not None:
         pairs = piece_pairs(floats)
     else:
-        pairs = [(i, j) for i in range(count) for j in range(i + 1, count)]
-    for i, j in stepping("disc equilibria: piece pairs", pairs):
+        every = [(i, j) for i in range(count) for j in range(i + 1, count)]
+        pairs = Kept(every, [False] * len(every))
+    for (i, j), certain in zip(stepping("disc equilibria: piece pairs", pairs.pairs),
+                               pairs.certain, strict=True):  # fmt: skip
         kinds = (pieces[i].kind, pieces[j].kind)
         with tower.scope("pieces", boundary.piece_key(i), boundary.piece_key(j)):
             if kinds == ("edge", "edge"):
                 pair = _parallel_edges(boundary, i, j)
             elif kinds == ("arc", "arc"):
-                pair = _arc_arc(boundary, i, j)
+                pair = _arc_arc(boundary, i, j, certain)
             else:
                 arc, edge = (i, j) if kinds[0] == "arc" else (j, i)
-                pair = _arc_edge(boundary, arc, edge)
+                pair = _arc_edge(boundary, arc, edge, certain)
+            if pair is not None and floats is None:
+                pair.construction()
         if pair is not None:
             found.append(pair)
     if floats is not None:
         arc_corners = arc_corner_pairs(floats)
     else:
-        arc_corners = [(a, k) for a in range(count) for k in range(len(corners))]
-    for arc, k in stepping("disc equilibria: arc-corner pairs", arc_corners):
+        every = [(a, k) for a in range(count) for k in range(len(corners))]
+        arc_corners = Kept(every, [False] * len(every))
+    for (arc, k), certain in zip(stepping("disc equilibria: arc-corner pairs", arc_corners.pairs),
+                                 arc_corners.certain, strict=True):  # fmt: skip
         corner = corners[k]
         if pieces[arc].kind != "arc" or corner.index in (arc, (arc + 1) % count):
             continue
         with tower.scope("type 5", boundary.piece_key(arc), boundary.corner_key(corner)):
-            pair = _arc_corner(boundary, arc, corner)
+            pair = _arc_corner(boundary, arc, corner, certain)
+            if pair is not None and floats is None:
+                pair.construction()
         if pair is not None:
             found.append(pair)
     return found
@@ -139,75 +191,102 @@ def _parallel_edges(boundary: GrownBoundary, i: int, j: int) -> DiscEquilibrium 
         (at(q.end, q0, high), at(q.end, q0, low)),
     )
     across = cross(d, gap)
-    return DiscEquilibrium(3, (("piece", i), ("piece", j)), None, family, across * across / length2)  # type: ignore[arg-type]
+    build = functools.partial(Construction, None, family, across * across / length2)  # type: ignore[arg-type]
+    return DiscEquilibrium(3, (("piece", i), ("piece", j)), build)
 
 
-def _arc_edge(boundary: GrownBoundary, arc: int, edge: int) -> DiscEquilibrium | None:
+def _arc_edge(
+    boundary: GrownBoundary, arc: int, edge: int, certain: bool
+) -> DiscEquilibrium | None:
     a, e = boundary.pieces[arc], boundary.pieces[edge]
     assert a.centre is not None and e.direction is not None
     n = len(boundary.polygon.ring)
     if e.source in (a.source, (a.source - 1) % n):
         return None  # the vertex's own edges: their normals bound the arc, never inside it
-    d = e.direction
-    offset = (a.centre[0] - e.start[0], a.centre[1] - e.start[1])
-    if sign(cross(d, offset)) <= 0:  # the centre must be on the edge's inner side
-        return None
-    t = dot(offset, d)
-    if sign(t) <= 0 or sign(t - dot((e.end[0] - e.start[0], e.end[1] - e.start[1]), d)) >= 0:
-        return None
-    inward = (-d[1], d[0])
-    if not strictly_within_arc(boundary, arc, inward):
-        return None
-    length2 = d[0] * d[0] + d[1] * d[1]
-    foot = (e.start[0] + t * d[0] / length2, e.start[1] + t * d[1] / length2)
-    step = _unit_step(boundary.tower, inward, boundary.radius_value)
-    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
-    return DiscEquilibrium(
-        4,
-        (("piece", arc), ("piece", edge)),
-        (finger, foot),
-        None,
-        _plus_radius2(boundary, distance2(a.centre, foot)),
-    )
+    if not certain:
+        d = e.direction
+        offset = (a.centre[0] - e.start[0], a.centre[1] - e.start[1])
+        if sign(cross(d, offset)) <= 0:  # the centre must be on the edge's inner side
+            return None
+        t = dot(offset, d)
+        if sign(t) <= 0 or sign(t - dot((e.end[0] - e.start[0], e.end[1] - e.start[1]), d)) >= 0:
+            return None
+        if not strictly_within_arc(boundary, arc, (-d[1], d[0])):
+            return None
+    build = functools.partial(_arc_edge_values, boundary, arc, edge)
+    return DiscEquilibrium(4, (("piece", arc), ("piece", edge)), build)
 
 
-def _arc_corner(boundary: GrownBoundary, arc: int, corner: GrownCorner) -> DiscEquilibrium | None:
+def _arc_corner(
+    boundary: GrownBoundary, arc: int, corner: GrownCorner, certain: bool
+) -> DiscEquilibrium | None:
     a = boundary.pieces[arc]
     assert a.centre is not None
-    w = (a.centre[0] - corner.point[0], a.centre[1] - corner.point[1])
-    if not strictly_within_arc(boundary, arc, w) or not strictly_inside(cone(boundary, corner), w):
-        return None
-    step = _unit_step(boundary.tower, w, boundary.radius_value)
-    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
-    return DiscEquilibrium(
-        5, (("piece", arc), ("corner", corner.index)), (finger, corner.point), None,
-        _plus_radius2(boundary, distance2(a.centre, corner.point)),
-    )  # fmt: skip
+    if not certain:
+        w = (a.centre[0] - corner.point[0], a.centre[1] - corner.point[1])
+        if not strictly_within_arc(boundary, arc, w) or not strictly_inside(
+            cone(boundary, corner), w
+        ):
+            return None
+    build = functools.partial(_arc_corner_values, boundary, arc, corner)
+    return DiscEquilibrium(5, (("piece", arc), ("corner", corner.index)), build)
 
 
-def _arc_arc(boundary: GrownBoundary, i: int, j: int) -> DiscEquilibrium | None:
+def _arc_arc(boundary: GrownBoundary, i: int, j: int, certain: bool) -> DiscEquilibrium | None:
     p, q = boundary.pieces[i], boundary.pieces[j]
     assert p.centre is not None and q.centre is not None
     if p.centre == q.centre:
         return None  # two pieces of one vertex's arc
-    w = (p.centre[0] - q.centre[0], p.centre[1] - q.centre[1])
-    if not strictly_within_arc(boundary, i, w) or not strictly_within_arc(
-        boundary, j, (-w[0], -w[1])
-    ):
-        return None
-    step = _unit_step(boundary.tower, w, boundary.radius_value)
-    first = (step[0] + p.centre[0], step[1] + p.centre[1])
-    second = (q.centre[0] - step[0], q.centre[1] - step[1])
-    return DiscEquilibrium(
-        6,
-        (("piece", i), ("piece", j)),
-        (first, second),
-        None,
-        _plus_radius2(boundary, distance2(p.centre, q.centre), 2),
-    )
+    if not certain:
+        w = (p.centre[0] - q.centre[0], p.centre[1] - q.centre[1])
+        if not strictly_within_arc(boundary, i, w) or not strictly_within_arc(
+            boundary, j, (-w[0], -w[1])
+        ):
+            return None
+    build = functools.partial(_arc_arc_values, boundary, i, j)
+    return DiscEquilibrium(6, (("piece", i), ("piece", j)), build)
 
 
 # -- constructions ----------------------------------------------------------------------------
+def _arc_edge_values(boundary: GrownBoundary, arc: int, edge: int) -> Construction:
+    """Type 4: the arc's finger along the edge's inward normal, the foot of its centre."""
+    a, e = boundary.pieces[arc], boundary.pieces[edge]
+    assert a.centre is not None and e.direction is not None
+    d = e.direction
+    t = dot((a.centre[0] - e.start[0], a.centre[1] - e.start[1]), d)
+    length2 = d[0] * d[0] + d[1] * d[1]
+    foot = (e.start[0] + t * d[0] / length2, e.start[1] + t * d[1] / length2)
+    step = _unit_step(boundary.tower, (-d[1], d[0]), boundary.radius_value)
+    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
+    return Construction((finger, foot), None, _plus_radius2(boundary, distance2(a.centre, foot)))
+
+
+def _arc_corner_values(boundary: GrownBoundary, arc: int, corner: GrownCorner) -> Construction:
+    """Type 5: the arc's finger on the line from the corner through the arc's centre."""
+    a = boundary.pieces[arc]
+    assert a.centre is not None
+    w = (a.centre[0] - corner.point[0], a.centre[1] - corner.point[1])
+    step = _unit_step(boundary.tower, w, boundary.radius_value)
+    finger = (step[0] + a.centre[0], step[1] + a.centre[1])
+    return Construction(
+        (finger, corner.point), None,
+        _plus_radius2(boundary, distance2(a.centre, corner.point)),
+    )  # fmt: skip
+
+
+def _arc_arc_values(boundary: GrownBoundary, i: int, j: int) -> Construction:
+    """Type 6: both fingers on the line through the two arcs' centres."""
+    p, q = boundary.pieces[i], boundary.pieces[j]
+    assert p.centre is not None and q.centre is not None
+    w = (p.centre[0] - q.centre[0], p.centre[1] - q.centre[1])
+    step = _unit_step(boundary.tower, w, boundary.radius_value)
+    first = (step[0] + p.centre[0], step[1] + p.centre[1])
+    second = (q.centre[0] - step[0], q.centre[1] - step[1])
+    return Construction(
+        (first, second), None, _plus_radius2(boundary, distance2(p.centre, q.centre), 2)
+    )
+
+
 def _plus_radius2(boundary: GrownBoundary, centre2: Coordinate, arcs: int = 1) -> Surd:
     """``(sqrt(centre2) + arcs * r)^2``: an arc's finger sits ``r`` beyond its centre, on
     the line of the grasp, so the fingers' distance is the centres' (or centre to the other

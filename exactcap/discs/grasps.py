@@ -25,20 +25,23 @@ are :mod:`exactcap.discs.predicates`.
 
 Complexity: O(c^2 + c p) candidate pairs for c reflex corners and p pieces, each a constant
 number of exact surd signs (mostly decided by the interval filter); with a boundary built
-with ``prefilter`` only the pairs :mod:`exactcap.discs.candidates` keeps are tested.
+with ``prefilter`` only the pairs :mod:`exactcap.discs.candidates` keeps are tested, and a
+corner pair whose type-1 cone tests it proves is not tested again.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
-from dataclasses import dataclass
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
 from exactcap.discs.candidates import FeatureFloats, type1_pairs, type2_pairs
-from exactcap.discs.dstar_filter import Candidate, PointDoubles, possibly_least_each
+from exactcap.discs.dstar_filter import Candidate, Least, PointDoubles, least_candidates
 from exactcap.discs.equilibria import DiscEquilibrium, distance2, other_equilibria, stepping
 from exactcap.discs.grown import GrownBoundary, GrownCorner, grow
 from exactcap.discs.predicates import Direction, cone, cross, dot, sign, strictly_inside, type1_kind
@@ -50,21 +53,75 @@ __all__ = [
     "DiscEquilibrium",
     "DiscGrasp",
     "DiscInterval",
+    "IntervalEnds",
     "analyse_disc",
     "analyse_grown",
     "select_grasps",
 ]
 
 
-@dataclass(frozen=True)
-class DiscInterval:
-    """``[lo, hi] = [sqrt(lo2), sqrt(hi2)]``, proven by IV-B; ``attained_by`` names the D* end."""
+class IntervalEnds(NamedTuple):
+    """The exact ends of a disc grasp's interval, and the IV-B candidate attaining ``D*``."""
 
     lo2: Surd
     hi2: Surd
     lo: Surd
     hi: Surd
     attained_by: str
+
+
+@dataclass(frozen=True, eq=False)
+class DiscInterval:
+    """``[lo, hi] = [sqrt(lo2), sqrt(hi2)]``, proven by IV-B; ``attained_by`` names the D* end.
+
+    The values are built by ``build`` on first access and kept: ``D*^2`` is the least of
+    the IV-B candidates in square-root arithmetic, which costs more than finding the grasp,
+    so an analysis computes only the intervals its reader looks at; its ranking needs only
+    ``width_bounds``, certified doubles around the width (exact comparisons only where those
+    overlap). ``lo2`` is the grasp's own ``|mn|^2``.
+    """
+
+    build: Callable[[], IntervalEnds] = field(repr=False)
+    width_bounds: tuple[float, float] = (-math.inf, math.inf)
+    _built: list[IntervalEnds] = field(default_factory=list, init=False, repr=False)
+
+    @classmethod
+    def of(cls, ends: IntervalEnds) -> DiscInterval:
+        """An interval whose ends are known."""
+        interval = cls(functools.partial(IntervalEnds, *ends))
+        interval._built.append(ends)
+        return interval
+
+    def ends(self) -> IntervalEnds:
+        """The exact ends, built once."""
+        if not self._built:
+            self._built.append(self.build())
+        return self._built[0]
+
+    @property
+    def lo2(self) -> Surd:
+        """``|mn|^2``."""
+        return self.ends().lo2
+
+    @property
+    def hi2(self) -> Surd:
+        """``D*^2``."""
+        return self.ends().hi2
+
+    @property
+    def lo(self) -> Surd:
+        """``|mn|``."""
+        return self.ends().lo
+
+    @property
+    def hi(self) -> Surd:
+        """``D*``."""
+        return self.ends().hi
+
+    @property
+    def attained_by(self) -> str:
+        """The IV-B candidate attaining ``D*`` (the first least one)."""
+        return self.ends().attained_by
 
     @property
     def width(self) -> Surd:
@@ -87,10 +144,14 @@ class DiscGrasp:
     first: int
     second: int
     fingers: tuple[SurdPoint, SurdPoint]
-    distance2: Surd
     interval: DiscInterval | None
     covered: bool
     interval_failure: str | None = None
+
+    @functools.cached_property
+    def distance2(self) -> Surd:
+        """``|mn|^2``, the squared distance of the finger centres (built on first access)."""
+        return distance2(*self.fingers)
 
 
 @dataclass(frozen=True)
@@ -154,14 +215,16 @@ def analyse_grown(boundary: GrownBoundary, *, include_stretching: bool = True) -
     count = len(boundary.pieces)
     found: list[_Found] = []
     if floats is not None:
-        corner_pairs = type1_pairs(floats, include_stretching)
+        corner_pairs, sure_kinds = type1_pairs(floats, include_stretching)
     else:
         corner_pairs = [(i, j) for i in range(len(corners)) for j in range(i + 1, len(corners))]
-    for i, j in stepping("disc grasps: corner pairs", corner_pairs):
+        sure_kinds = [None] * len(corner_pairs)
+    for (i, j), sure in zip(stepping("disc grasps: corner pairs", corner_pairs), sure_kinds,
+                            strict=True):  # fmt: skip
         m, n = corners[i], corners[j]
         scope = ("type 1", boundary.corner_key(m), boundary.corner_key(n))
         with tower.scope(*scope):
-            kind = type1_kind(boundary, m, n)
+            kind = sure or type1_kind(boundary, m, n)
             if kind == "squeezing" or (kind == "stretching" and include_stretching):
                 found.append(_type1(boundary, m, n, kind, scope))
     if floats is not None:
@@ -245,30 +308,32 @@ class _Found:
     first: int
     second: int
     fingers: tuple[SurdPoint, SurdPoint]
-    lo2: Surd
     covered: bool
     candidates: list[tuple[Candidate, str]]
     scope: tuple[object, ...]  # the candidate's decision scope, kept for its interval's signs
 
-    def grasp(self, tower: SqrtTower, keep: list[bool] | None) -> DiscGrasp:
-        """The grasp, its interval the least of the candidates ``keep`` marks (all if None).
+    def grasp(self, tower: SqrtTower, least: Least | None) -> DiscGrasp:
+        """The grasp, its interval the least of the candidates ``least`` keeps (all if None).
 
-        In a float context, an interval whose rounding breaks ``D* > |mn|`` is left out and
-        the failure recorded on the grasp; exactly, it is an :class:`InvariantError`."""
+        With ``least`` (an exact, prefiltered analysis) the interval is built on first
+        access; without, at once, and in a float context an interval whose rounding breaks
+        ``D* > |mn|`` is left out and the failure recorded on the grasp; exactly, it is an
+        :class:`InvariantError`."""
         interval, failure = None, None
-        if self.covered:
-            candidates = self.candidates
-            if keep is not None:
-                candidates = [c for c, kept in zip(candidates, keep, strict=True) if kept]
+        if self.covered and least is not None:
+            candidates = [c for c, kept in zip(self.candidates, least.kept, strict=True) if kept]
+            build = functools.partial(_ends, self.fingers, candidates, tower)
+            interval = DiscInterval(build, least.width_bounds)
+        elif self.covered:
             with tower.scope(*self.scope):
                 try:
-                    interval = _interval(self.lo2, candidates, tower)
+                    interval = DiscInterval.of(_ends(self.fingers, self.candidates, tower))
                 except InvariantError as error:
                     if isinstance(tower, SqrtTower):
                         raise  # exactly, D* > |mn| always holds: a bug
                     failure = str(error)  # the float twin's own rounding: its finding
         return DiscGrasp(
-            self.type, self.kind, self.first, self.second, self.fingers, self.lo2, interval,  # type: ignore[arg-type]
+            self.type, self.kind, self.first, self.second, self.fingers, interval,  # type: ignore[arg-type]
             self.covered, failure,
         )  # fmt: skip
 
@@ -278,12 +343,19 @@ def _grasps(found: list[_Found], tower: SqrtTower, doubles: PointDoubles | None)
     if doubles is None:
         return [f.grasp(tower, None) for f in found]
     covered = [f for f in found if f.covered]
-    keeps = iter(possibly_least_each([[c for c, _ in f.candidates] for f in covered], doubles))
-    return [f.grasp(tower, next(keeps) if f.covered else None) for f in found]
+    groups = [[c for c, _ in f.candidates] for f in covered]
+    least = iter(least_candidates(groups, [f.fingers for f in covered], doubles))
+    return [f.grasp(tower, next(least) if f.covered else None) for f in found]
 
 
-def _interval(lo2: Surd, candidates: list[tuple[Candidate, str]], tower: SqrtTower) -> DiscInterval:
-    """``[|mn|, D*]`` with ``D*^2`` the least candidate, attained by the first least one."""
+def _ends(
+    fingers: tuple[SurdPoint, SurdPoint],
+    candidates: list[tuple[Candidate, str]],
+    tower: SqrtTower,
+) -> IntervalEnds:
+    """``|mn|^2``; ``D*^2`` the least candidate, attained by the first least one; their
+    square roots."""
+    lo2 = distance2(*fingers)
     values = [(_candidatedistance2(c), label) for c, label in candidates]
     hi2, attained = values[0]
     for value, label in values[1:]:
@@ -292,7 +364,7 @@ def _interval(lo2: Surd, candidates: list[tuple[Candidate, str]], tower: SqrtTow
             attained = label
     if hi2 <= lo2:
         raise InvariantError("D* <= |mn| for a grasp of the grown boundary")
-    return DiscInterval(lo2, hi2, tower.sqrt(lo2), tower.sqrt(hi2), attained)
+    return IntervalEnds(lo2, hi2, tower.sqrt(lo2), tower.sqrt(hi2), attained)
 
 
 def _candidatedistance2(candidate: Candidate) -> Surd:
@@ -305,7 +377,6 @@ def _candidatedistance2(candidate: Candidate) -> Surd:
 def _type1(
     boundary: GrownBoundary, m: GrownCorner, n: GrownCorner, kind: str, scope: tuple[object, ...]
 ) -> _Found:
-    lo2 = distance2(m.point, n.point)
     covered = (
         kind == "squeezing" and _straight_corner(boundary, m) and _straight_corner(boundary, n)
     )
@@ -317,13 +388,12 @@ def _type1(
                 for _, _, u in rays:
                     candidates.append((("ray", end, there.point, u), f"end of {label}"))
     fingers = (m.point, n.point)
-    return _Found(1, kind, m.index, n.index, fingers, lo2, covered, candidates, scope)
+    return _Found(1, kind, m.index, n.index, fingers, covered, candidates, scope)
 
 
 def _type2(
     boundary: GrownBoundary, m: GrownCorner, index: int, foot: SurdPoint, scope: tuple[object, ...]
 ) -> _Found:
-    lo2 = distance2(m.point, foot)
     piece = boundary.pieces[index]
     assert piece.direction is not None
     covered = _straight_corner(boundary, m)
@@ -340,24 +410,23 @@ def _type2(
             for own, end, _ in _rays(boundary, m)
         ]
     fingers = (m.point, foot)
-    return _Found(2, "squeezing", m.index, index, fingers, lo2, covered, candidates, scope)
+    return _Found(2, "squeezing", m.index, index, fingers, covered, candidates, scope)
 
 
 def _widest_first(covered: list[DiscGrasp], prefilter: bool) -> list[DiscGrasp]:
     """``covered`` by decreasing exact width, stably. O(g log g) comparisons.
 
-    With ``prefilter``, two widths whose certified integer enclosures (64 bits) are apart
-    are ordered by them; the rest by the exact sign of their difference, as without."""
-    widths = [g.interval.width for g in covered if g.interval is not None]
-    bounds = [w.scaled_enclosure(64) for w in widths] if prefilter else []
+    With ``prefilter``, two widths whose certified float bounds are apart are ordered by
+    them; the rest by the exact sign of their difference, as without."""
+    intervals = [g.interval for g in covered if g.interval is not None]
 
     def wider_first(i: int, j: int) -> int:
         if prefilter:
-            if bounds[i][0] > bounds[j][1]:
+            if intervals[i].width_bounds[0] > intervals[j].width_bounds[1]:
                 return -1
-            if bounds[j][0] > bounds[i][1]:
+            if intervals[j].width_bounds[0] > intervals[i].width_bounds[1]:
                 return 1
-        return (widths[j] - widths[i]).sign()
+        return (intervals[j].width - intervals[i].width).sign()
 
     order = sorted(range(len(covered)), key=functools.cmp_to_key(wider_first))
     return [covered[k] for k in order]
