@@ -43,7 +43,8 @@ from gmpy2 import mpq
 
 from exactcap.arithmetic.ordering import Scoped, SignOrdered, decision_site
 from exactcap.arithmetic.radicals import nearest_float
-from exactcap.arithmetic.rationals import format_rational, integer_text
+from exactcap.arithmetic.rationals import integer_text
+from exactcap.arithmetic.surd_text import format_terms, text_length_at_least
 
 __all__ = [
     "ExactDecision",
@@ -357,7 +358,12 @@ class Surd(SignOrdered):
         return _nearest_double(self)
 
     def __str__(self) -> str:
-        return _format_terms(self.tower, self.terms)
+        return format_terms(self.tower, self.terms)
+
+    def text_longer_than(self, limit: int) -> bool:
+        """Whether ``len(str(self)) > limit``, without formatting when a cheap lower bound
+        on the length (digits from bit lengths, one character per symbol name) decides."""
+        return text_length_at_least(self.terms) > limit or len(str(self)) > limit
 
     def __repr__(self) -> str:
         return f"Surd({self})"
@@ -573,27 +579,3 @@ def _exact_rounding(value: Surd, candidate: float) -> float:
         else:
             return current
     return current
-
-
-def _format_terms(tower: SqrtTower, terms: Terms) -> str:
-    if not terms:
-        return "0"
-    parts: list[str] = []
-    for monomial, coefficient in sorted(terms.items(), key=lambda item: (len(item[0]), item[0])):
-        names = "*".join(tower.name(s) for s in monomial)
-        magnitude = _fraction(abs(coefficient))
-        if not monomial:
-            text = format_rational(magnitude)
-        elif magnitude.denominator == 1:
-            text = names if magnitude == 1 else f"{integer_text(magnitude.numerator)}*{names}"
-        elif magnitude.numerator == 1:
-            text = f"{names}/{integer_text(magnitude.denominator)}"
-        else:
-            numerator, denominator = (integer_text(part) for part in magnitude.as_integer_ratio())
-            text = f"{numerator}*{names}/{denominator}"
-        negative = coefficient < 0
-        if not parts:
-            parts.append(f"-{text}" if negative else text)
-        else:
-            parts.append(f"- {text}" if negative else f"+ {text}")
-    return " ".join(parts)

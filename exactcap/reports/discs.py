@@ -30,8 +30,9 @@ SHORT_EXACT = 60
 
 def _short(value: Surd, full: bool) -> str | None:
     """The exact expression, if it is short (or ``full``), else None."""
-    text = str(value)
-    return text if full or len(text) <= SHORT_EXACT else None
+    if full:
+        return str(value)
+    return None if value.text_longer_than(SHORT_EXACT) else str(value)
 
 
 def _number(value: Surd, full: bool) -> str:

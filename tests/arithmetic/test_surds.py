@@ -10,6 +10,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from exactcap.arithmetic.surd_text import text_length_at_least
 from exactcap.arithmetic.surds import SqrtTower, Surd
 
 N = 10**12
@@ -122,3 +123,32 @@ def test_sign_with_nested_roots_matches_sympy(a: int, b: int, c: int, p: int, q:
         return
     assert value.sign() == (1 if numeric > 0 else -1)
     assert isinstance(value, Surd)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.fractions(max_denominator=10**30).filter(lambda f: abs(f) < 10**40),
+            st.integers(2, 10**6),
+        ),
+        min_size=0,
+        max_size=5,
+    ),
+    st.fractions(max_denominator=10**9),
+    st.integers(0, 80),
+    st.booleans(),
+)
+def test_the_text_length_bound_never_exceeds_the_text(
+    terms: list[tuple[Fraction, int]], constant: Fraction, limit: int, nested: bool
+) -> None:
+    """``text_longer_than`` (cheap bound first, then the text) agrees with ``len(str())``."""
+    tower = SqrtTower()
+    value = tower(constant)
+    for coefficient, radicand in terms:
+        value = value + tower.sqrt(radicand) * coefficient
+    if nested and terms:
+        value = value + tower.sqrt(value * value + 1) * terms[0][0]
+    text = str(value)
+    assert text_length_at_least(value.terms) <= len(text)
+    assert value.text_longer_than(limit) == (len(text) > limit)
