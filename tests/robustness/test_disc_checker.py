@@ -218,7 +218,8 @@ def test_a_float_interval_that_breaks_d_star_above_lo_fails_that_grasp_only() ->
     def found(context: FloatContext | SqrtTower) -> _Found:
         origin = (context(0), context(0))
         far = (context(0), context(2))
-        return _Found(1, "squeezing", 0, 1, (origin, far), context(4), True,
+        # |mn|^2 = 4 from the fingers; the one candidate, behind its ray, is also 4
+        return _Found(1, "squeezing", 0, 1, (origin, far), True,
                       [(("ray", origin, far, (1, 0)), "end of a piece")], ("type 1",))  # fmt: skip
 
     context = FloatContext()
