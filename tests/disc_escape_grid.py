@@ -1,27 +1,59 @@
 """A numerical escape search for two disc fingers, independent of exactcap's disc code.
 
 The disc centres live on the points of a square grid (spacing ``h``) at distance more than
-``r`` from the polygon; one move takes one centre to a neighbouring grid point while the
-other stays, allowed when the whole unit segment keeps more than ``r`` from every edge (exact
-segment-segment distances in Fractions) and the centres' distance after the move is at most
-``opening``. As for point fingers (``tests/escape_grid.py``, whose breadth-first search this
-reuses), every escape found is a real motion of the centres to one point with the opening
-never exceeded, so it proves ``d+ <= opening``; none found below a claimed lower bound is
-evidence, not proof.
+``r`` from the polygon, in the component of the grid's outer frame. One move takes one centre
+to a neighbouring grid point while the other stays, allowed when the whole unit segment keeps
+more than ``r`` from every edge. A configuration's *escape level* is the least opening over
+grid paths from it to the diagonal (both centres on one grid point): the distance between
+the centres along a straight move of one of them is convex, so a path's largest opening is
+at one of its configurations, and the level is the least over paths of the largest
+configuration opening (a bottleneck, not a length).
 
-Cost: O(N n) exact segment distances for N grid points and n edges, then the search.
+What is exact, and why an escape found is real:
+
+* The free points and free moves are decided exactly. Floats (numpy) only sort out the
+  clear cases: a squared distance computed in doubles from coordinates at most ``M`` in size
+  is within about ``64 * 2**-53 * M**2`` of the true one, far inside the margin
+  ``1e-9 * (1 + M**2)``; every pair (point or move, edge) whose float distance is within
+  that margin of ``r`` (or whose float segments cross) is decided with Fractions
+  (``_point_segment_d2``, ``_segment_d2``). So a free move really keeps the disc centre more
+  than ``r`` from the polygon, and a free point really is one.
+* Openings are integers: grid points are ``h`` times integer cells, so a squared opening is
+  ``h**2`` times an integer, and the levels are computed in integers (clipped at ``cap``:
+  a level equal to ``cap`` means "at least ``cap``", no escape below it).
+* Every level below ``cap`` is the largest opening of an actual grid path to the diagonal
+  (the sweeps only ever assign the bottleneck of a path they extend), so an escape found at
+  level ``c`` is a real motion of the centres, through the free space, to one point, with
+  the opening never above ``c``: it proves ``d+ <= c`` for the start configuration. At the
+  sweeps' fixed point the levels are the exact grid minimum, so none below a claimed lower
+  bound is evidence (a finer grid might find one), not proof.
+
+The grid's start for a grasp (its fingers' nearest free grid points, chosen with floats)
+is only near the grasp, not joined to it by a checked motion: comparisons with the bracket
+allow for that (``tests/cages/test_disc_escape_grid.py``).
+
+Cost: the construction is O(N n) float distances for N grid points and n edges, with the
+few near-``r`` cases exact. The levels are an N x N integer array (uint16 while ``cap`` in
+cells stays below 255), relaxed by Gauss-Seidel sweeps along the grid lines in the four
+directions for the first centre, then a transpose for the second (the problem is symmetric
+under swapping the centres), repeated until nothing changes: each round is O(N^2), and the
+rounds number about the turns of the best paths, not their length.
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
-from tests.escape_grid import EscapeGrid, _orient
+from tests.escape_grid import _orient
 from tests.helpers import Point
+
+Array = np.ndarray[Any, Any]
+DIRECTIONS = ((1, 0), (-1, 0), (0, 1), (0, -1))
 
 
 def _point_segment_d2(p: Point, a: Point, b: Point) -> Fraction:
@@ -47,54 +79,233 @@ def _segment_d2(a: Point, b: Point, c: Point, d: Point) -> Fraction:
     )
 
 
-class DiscEscapeGrid(EscapeGrid):
-    """The grid of disc-centre positions more than ``radius`` from the polygon."""
+def _float_point_d2(px: Array, py: Array, ax: Array, ay: Array, bx: Array, by: Array) -> Array:
+    """Squared distances (doubles) from points to segments, broadcast; clamped projection."""
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = np.clip(((px - ax) * dx + (py - ay) * dy) / np.where(length2 > 0, length2, 1), 0, 1)
+    ex, ey = px - ax - t * dx, py - ay - t * dy
+    return ex * ex + ey * ey
+
+
+def _float_crosses(p: Array, q: Array, a: Array, b: Array) -> Array:
+    """Whether segments pq and ab (pairs of (x, y) double arrays) cross properly, in doubles."""
+
+    def orient(u: Array, v: Array, w: Array) -> Array:
+        return np.sign((v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]))
+
+    return (orient(p, q, a) * orient(p, q, b) < 0) & (orient(a, b, p) * orient(a, b, q) < 0)
+
+
+class DiscEscapeGrid:
+    """The grid of disc-centre positions more than ``radius`` from the polygon, its free
+    moves and (on demand) every configuration's escape level. See the module docstring."""
 
     def __init__(
-        self, vertices: list[Point], radius: Fraction, spacing: Fraction, margin: int = 2
+        self,
+        vertices: list[Point],
+        radius: Fraction,
+        spacing: Fraction,
+        margin: int = 2,
+        cap: Fraction | None = None,
     ) -> None:
-        self.vertices = vertices
-        self.spacing = spacing
-        n = len(vertices)
-        edges = [(vertices[k], vertices[(k + 1) % n]) for k in range(n)]
-        r2 = radius * radius
-        xs = [v[0] for v in vertices]
-        ys = [v[1] for v in vertices]
-        pad = math.ceil(radius / spacing) + margin
+        self.vertices = [(Fraction(x), Fraction(y)) for x, y in vertices]
+        self.radius = Fraction(radius)
+        self.spacing = Fraction(spacing)
+        n = len(self.vertices)
+        self.edges = [(self.vertices[k], self.vertices[(k + 1) % n]) for k in range(n)]
+        xs = [v[0] for v in self.vertices]
+        ys = [v[1] for v in self.vertices]
+        pad = math.ceil(self.radius / self.spacing) + margin
         x0, x1 = math.floor(min(xs) / spacing) - pad, math.ceil(max(xs) / spacing) + pad
         y0, y1 = math.floor(min(ys) / spacing) - pad, math.ceil(max(ys) / spacing) + pad
-        self.index: dict[tuple[int, int], int] = {}
-        self.points: list[Point] = []
-        for i in range(x0, x1 + 1):
-            for j in range(y0, y1 + 1):
-                p = (i * spacing, j * spacing)
-                if all(_point_segment_d2(p, a, b) > r2 for a, b in edges):
-                    self.index[(i, j)] = len(self.points)
-                    self.points.append(p)
-        self.outer = np.array([], dtype=np.int64)
-        self.moves: list[tuple[np.ndarray[Any, Any], np.ndarray[Any, Any]]] = []
-        for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            sources, targets = [], []
-            for (i, j), a in self.index.items():
-                b = self.index.get((i + di, j + dj))
-                if b is None:
-                    continue
-                p, q = self.points[a], self.points[b]
-                if all(_segment_d2(p, q, u, w) > r2 for u, w in edges):
-                    sources.append(a)
-                    targets.append(b)
-            self.moves.append(
-                (np.array(sources, dtype=np.int64), np.array(targets, dtype=np.int64))
+        size = float(max(map(abs, [*xs, *ys]))) + float(pad * spacing)
+        self._tolerance = 1e-9 * (1 + size * size)
+        ii, jj = np.meshgrid(np.arange(x0, x1 + 1), np.arange(y0, y1 + 1), indexing="ij")
+        ci, cj = ii.ravel(), jj.ravel()
+        free, d2 = self._free_points(ci, cj)
+        frame = (ci == x0) | (ci == x1) | (cj == y0) | (cj == y1)
+        if not free[frame].all():
+            raise ValueError("the grid's frame is not free: a larger margin is needed")
+        cells = {
+            (int(i), int(j)): k for k, (i, j) in enumerate(zip(ci, cj, strict=True)) if free[k]
+        }
+        neighbours = self._free_moves(cells, ci, cj, d2)
+        keep = self._component(neighbours, np.flatnonzero(frame & free))
+        self.ci, self.cj = ci[keep], cj[keep]
+        renumber = {int(k): m for m, k in enumerate(keep)}
+        self.index = {
+            (int(i), int(j)): m for m, (i, j) in enumerate(zip(self.ci, self.cj, strict=True))
+        }
+        self.points: list[Point] = [
+            (int(i) * self.spacing, int(j) * self.spacing)
+            for i, j in zip(self.ci, self.cj, strict=True)
+        ]
+        self.moves: list[list[tuple[int, int]]] = [[] for _ in DIRECTIONS]
+        for k in keep:
+            for direction, m in neighbours[int(k)]:
+                self.moves[direction].append((renumber[int(k)], renumber[m]))
+        span = max(x1 - x0, y1 - y0) * math.sqrt(2)
+        cells_cap = span if cap is None else float(cap / self.spacing)
+        self.cap = min(math.ceil(cells_cap) ** 2 + 1, math.ceil(span) ** 2 + 1)
+        self._levels: Array | None = None
+
+    # -- construction ------------------------------------------------------------------------
+    def _free_points(self, ci: Array, cj: Array) -> tuple[Array, Array]:
+        """Which grid points are more than ``r`` from every edge (exact), and the doubles of
+        their squared distances to each edge (N x n)."""
+        h = float(self.spacing)
+        ax, ay, bx, by = (
+            np.array([float(e[k][c]) for e in self.edges]) for k in (0, 1) for c in (0, 1)
+        )
+        px, py = (ci * h)[:, None], (cj * h)[:, None]
+        d2 = _float_point_d2(px, py, ax[None, :], ay[None, :], bx[None, :], by[None, :])
+        r2 = self.radius * self.radius
+        r2f, tol = float(r2), self._tolerance
+        free = ~(d2 < r2f - tol).any(axis=1)
+        for k, e in zip(*np.nonzero((np.abs(d2 - r2f) <= tol) & free[:, None]), strict=True):
+            if free[k]:
+                p = (int(ci[k]) * self.spacing, int(cj[k]) * self.spacing)
+                free[k] = _point_segment_d2(p, *self.edges[int(e)]) > r2
+        return free, d2
+
+    def _free_moves(
+        self, cells: dict[tuple[int, int], int], ci: Array, cj: Array, d2: Array
+    ) -> dict[int, list[tuple[int, int]]]:
+        """For each free point, its free moves as (direction index, neighbour) pairs."""
+        h = float(self.spacing)
+        pairs = [
+            (a, b, direction)
+            for (i, j), a in cells.items()
+            for direction, (di, dj) in enumerate(DIRECTIONS[::2])
+            if (b := cells.get((i + di, j + dj))) is not None
+        ]
+        neighbours: dict[int, list[tuple[int, int]]] = {k: [] for k in cells.values()}
+        if not pairs:
+            return neighbours
+        a_idx = np.array([p[0] for p in pairs])
+        b_idx = np.array([p[1] for p in pairs])
+        r, tol = float(self.radius), self._tolerance
+        # every point of a move is within h/2 of an end: ends farther than r + h/2 clear it
+        reach = (r + h / 2) ** 2 + tol
+        near = (d2[a_idx] <= reach) | (d2[b_idx] <= reach)  # (moves x edges)
+        rows, cols = np.nonzero(near)
+        blocked = np.zeros(len(pairs), dtype=bool)
+        if len(rows):
+            p = (ci[a_idx[rows]] * h, cj[a_idx[rows]] * h)
+            q = (ci[b_idx[rows]] * h, cj[b_idx[rows]] * h)
+            ends = [
+                np.array([float(e[k][c]) for e in self.edges])[cols] for k in (0, 1) for c in (0, 1)
+            ]
+            a, b = (ends[0], ends[1]), (ends[2], ends[3])
+            seg = np.minimum.reduce(
+                [
+                    _float_point_d2(*p, *a, *b),
+                    _float_point_d2(*q, *a, *b),
+                    _float_point_d2(*a, *p, *q),
+                    _float_point_d2(*b, *p, *q),
+                ]
             )
-        self.distance2 = self._distance_table()
+            crossing = _float_crosses(p, q, a, b)
+            r2f = r * r
+            blocked[rows[(seg < r2f - tol) & ~crossing]] = True
+            unsure = (np.abs(seg - r2f) <= tol) | crossing
+            r2 = self.radius * self.radius
+            for move, edge in zip(rows[unsure], cols[unsure], strict=True):
+                if blocked[move]:
+                    continue
+                u = (int(ci[a_idx[move]]) * self.spacing, int(cj[a_idx[move]]) * self.spacing)
+                w = (int(ci[b_idx[move]]) * self.spacing, int(cj[b_idx[move]]) * self.spacing)
+                if _segment_d2(u, w, *self.edges[int(edge)]) <= r2:
+                    blocked[move] = True
+        for (a_k, b_k, direction), stop in zip(pairs, blocked, strict=True):
+            if not stop:  # the forward direction (0 or 2) and its reverse (1 or 3)
+                neighbours[a_k].append((2 * direction, b_k))
+                neighbours[b_k].append((2 * direction + 1, a_k))
+        return neighbours
+
+    @staticmethod
+    def _component(neighbours: dict[int, list[tuple[int, int]]], seeds: Array) -> Array:
+        """The free points reachable from ``seeds`` by free moves, sorted."""
+        seen = {int(k) for k in seeds}
+        queue = deque(seen)
+        while queue:
+            k = queue.popleft()
+            for _, m in neighbours[k]:
+                if m not in seen:
+                    seen.add(m)
+                    queue.append(m)
+        return np.array(sorted(seen), dtype=np.int64)
+
+    # -- escape levels -----------------------------------------------------------------------
+    def levels(self) -> Array:
+        """Every configuration's escape level in squared cells (``cap`` for none below it)."""
+        if self._levels is not None:
+            return self._levels
+        dtype = np.uint16 if self.cap < 2**16 else np.uint32
+        di = self.ci[:, None] - self.ci[None, :]
+        dj = self.cj[:, None] - self.cj[None, :]
+        weight = np.minimum(di * di + dj * dj, self.cap).astype(dtype)
+        del di, dj
+        level = np.full_like(weight, self.cap)
+        np.fill_diagonal(level, 0)
+        sweeps = []
+        for direction, (di_, dj_) in enumerate(DIRECTIONS):
+            coordinate = self.ci if di_ else self.cj
+            step = di_ or dj_
+            lines: dict[int, list[tuple[int, int]]] = {}
+            for a, b in self.moves[direction]:
+                lines.setdefault(int(coordinate[a]), []).append((a, b))
+            sweeps.append(
+                [
+                    (np.array([a for a, _ in lines[c]]), np.array([b for _, b in lines[c]]))
+                    for c in sorted(lines, reverse=step < 0)
+                ]
+            )
+        while True:
+            before = level.copy()
+            for sweep in sweeps:
+                for sources, targets in sweep:
+                    level[targets] = np.minimum(
+                        level[targets], np.maximum(level[sources], weight[targets])
+                    )
+            np.minimum(level, level.T.copy(), out=level)
+            if np.array_equal(before, level):
+                break
+        self._levels = level
+        return level
+
+    def escape_level2(self, start: tuple[Point, Point]) -> Fraction | None:
+        """The squared escape level of ``start`` (two grid points), exactly; None when no
+        escape exists below the cap."""
+        p, q = (self.index[self._cell(point)] for point in start)
+        value = int(self.levels()[p, q])
+        return None if value >= self.cap else value * self.spacing**2
+
+    def escapes(self, start: tuple[Point, Point], opening: float) -> bool:
+        """Whether the centres can go from ``start`` to the diagonal within ``opening``."""
+        level2 = self.escape_level2(start)
+        return level2 is not None and level2 <= Fraction(opening) ** 2
 
     def nearest_free(self, point: tuple[float, float]) -> Point:
-        """The free grid point nearest to ``point`` (a start for the search)."""
-        best = min(
-            range(len(self.points)),
-            key=lambda k: (
-                (float(self.points[k][0]) - point[0]) ** 2
-                + (float(self.points[k][1]) - point[1]) ** 2
-            ),
-        )
-        return self.points[best]
+        """The free grid point nearest to ``point`` whose straight join to it keeps ``r``
+        from the polygon in doubles (a start for the search; floats choose, decide nothing),
+        else the nearest free grid point."""
+        h = float(self.spacing)
+        xs, ys = self.ci * h, self.cj * h
+        order = np.argsort((xs - point[0]) ** 2 + (ys - point[1]) ** 2)
+        r2 = float(self.radius) ** 2 * (1 - 1e-9)
+        for k in order[:16]:
+            join = (np.linspace(point[0], xs[k], 9), np.linspace(point[1], ys[k], 9))
+            if all(
+                _float_point_d2(join[0], join[1], *(float(c) for c in (*a, *b))).min() >= r2
+                for a, b in self.edges
+            ):
+                return self.points[int(k)]
+        return self.points[int(order[0])]
+
+    def _cell(self, point: Point) -> tuple[int, int]:
+        i, j = point[0] / self.spacing, point[1] / self.spacing
+        if i.denominator != 1 or j.denominator != 1:
+            raise ValueError(f"{point} is not a grid point")
+        return (int(i), int(j))
