@@ -243,10 +243,13 @@ class DiscEscapeGrid:
         if self._levels is not None:
             return self._levels
         dtype = np.uint16 if self.cap < 2**16 else np.uint32
-        di = self.ci[:, None] - self.ci[None, :]
-        dj = self.cj[:, None] - self.cj[None, :]
-        weight = np.minimum(di * di + dj * dj, self.cap).astype(dtype)
-        del di, dj
+        size = len(self.points)
+        weight = np.empty((size, size), dtype=dtype)
+        ci, cj = self.ci.astype(np.int32), self.cj.astype(np.int32)
+        for row in range(0, size, 512):  # in blocks: no N x N temporaries wider than dtype
+            di = ci[row : row + 512, None] - ci[None, :]
+            dj = cj[row : row + 512, None] - cj[None, :]
+            weight[row : row + 512] = np.minimum(di * di + dj * dj, self.cap)
         level = np.full_like(weight, self.cap)
         np.fill_diagonal(level, 0)
         sweeps = []
@@ -291,18 +294,29 @@ class DiscEscapeGrid:
         """The free grid point nearest to ``point`` whose straight join to it keeps ``r``
         from the polygon in doubles (a start for the search; floats choose, decide nothing),
         else the nearest free grid point."""
+        return self.near_free(point, 1)[0]
+
+    def near_free(self, point: tuple[float, float], count: int) -> list[Point]:
+        """Up to ``count`` free grid points within ``2 h`` of the nearest one to ``point``,
+        nearest first, whose straight joins to ``point`` keep ``r`` from the polygon in
+        doubles; the nearest free grid point if none does. Floats choose, decide nothing."""
         h = float(self.spacing)
         xs, ys = self.ci * h, self.cj * h
-        order = np.argsort((xs - point[0]) ** 2 + (ys - point[1]) ** 2)
+        d2 = (xs - point[0]) ** 2 + (ys - point[1]) ** 2
+        order = np.argsort(d2)
         r2 = float(self.radius) ** 2 * (1 - 1e-9)
-        for k in order[:16]:
-            join = (np.linspace(point[0], xs[k], 9), np.linspace(point[1], ys[k], 9))
+        reach = (math.sqrt(d2[order[0]]) + 2 * h) ** 2
+        out: list[Point] = []
+        for k in order[: 16 * count]:
+            if d2[k] > reach or len(out) == count:
+                break
+            join = (np.linspace(point[0], xs[k], 17), np.linspace(point[1], ys[k], 17))
             if all(
-                _float_point_d2(join[0], join[1], *(float(c) for c in (*a, *b))).min() >= r2
+                _float_point_d2(*join, *(float(c) for c in (*a, *b))).min() >= r2
                 for a, b in self.edges
             ):
-                return self.points[int(k)]
-        return self.points[int(order[0])]
+                out.append(self.points[int(k)])
+        return out or [self.points[int(order[0])]]
 
     def _cell(self, point: Point) -> tuple[int, int]:
         i, j = point[0] / self.spacing, point[1] / self.spacing

@@ -1,43 +1,131 @@
 """Independent validation of the disc capture brackets by a grid escape search (slow).
 
 ``tests/disc_escape_grid.py`` shares no code with exactcap's disc, bracket or sweep code:
-its free grid points keep the disc centre more than ``r`` from the polygon, exactly, and
-every escape it finds is real. So for each disc grasp: none found just below the bracket's
-``lower`` (from grid points next to the grasp's fingers) and one found not far above its
-``upper`` is independent evidence for the bracket (``exactcap.cages.disc_capture``).
+its free grid points and moves keep the disc centre more than ``r`` from the polygon,
+exactly, and every escape it finds is real. For each disc grasp ``g`` with bracket
+``lower <= d+(g) <= upper`` (``exactcap.cages.disc_capture``) and each *start* ``s`` (a pair
+of free grid points near ``g``'s fingers whose straight joins to them keep ``r`` from the
+polygon, checked in doubles), the grid's escape level ``L(s)`` (exact, squared cells) is
+compared with the bracket:
+
+* **lower side**: moving the fingers straight from ``g`` to ``s`` keeps the opening within
+  ``max(|g|, |s|)`` (the difference of the fingers moves affinely, its length is convex), so
+  ``d+(g) <= max(|g|, |s|, d+(s)) <= max(|g|, |s|, L(s))``. Where ``max(|g|, |s|) < lower``
+  (the start *fits* below the lower end), a grid escape below ``lower`` would put ``d+(g)``
+  below ``lower``: so ``L(s) >= lower`` exactly, no tolerance. Starts that do not fit check
+  nothing on this side (``L(s) >= |s|`` always).
+* **upper side**: by the same join, ``d+(s) <= max(|s|, d+(g)) <= max(|s|, upper)``, and the
+  grid finds an escape within its discretisation cost of that: ``L(s) <= max(|s|, upper) +
+  5 h``. The allowance: a grid path's centres must sit on grid points more than ``r`` from
+  the polygon, and its unit moves must keep that clearance too, so where the continuous
+  escape's bottleneck has a centre touching the grown boundary the grid's nearest usable
+  point can be about ``(1 + sqrt 2) h`` farther out along a slanted edge or round a corner
+  (a staircase of free moves along a slanted wall), ``2.5 h`` a centre, ``5 h`` the pair. On
+  these polygons (openings 4 to 35, ``h = 1/4``) that is a factor 1.04 to 1.3 above
+  ``upper``; the worst seen is ``3.6 h`` (overhang-notch's notch grasps).
+
+Every grasp is also checked for order: ``|g| <= lower <= upper`` and the proven local
+``hi <= upper``. The counts of grasps checked on both sides are asserted, so the tests are
+not vacuous.
 """
 
 from __future__ import annotations
 
+import itertools
+import json
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import pytest
 
+from benchmarks.polygons import random_star_polygon
 from exactcap import Polygon
 from exactcap.cages.disc_capture import disc_captures
 from exactcap.discs.grasps import analyse_disc
-from tests.cages.test_disc_capture import STAR10, STAR12, check_brackets
+from exactcap.errors import PolygonError
+from tests.cages.test_disc_capture import STAR10, STAR12
 from tests.disc_escape_grid import DiscEscapeGrid
 from tests.helpers import NOTCHED_RECTANGLE, ROOT, as_fractions
 
 pytestmark = pytest.mark.slow
 
+SPACING = Fraction(1, 4)
+ALLOWANCE = 5  # grid spacings above max(|s|, upper): the module docstring
+EXAMPLES = ["notched-rectangle", "fork", "t-shape", "flanged-bar", "overhang-notch", "dovetail",
+            "lambda-notch"]  # fmt: skip
+RADII = [Fraction(1, 10), Fraction(1, 2)]
+STARS = [(10, 1), (11, 3), (12, 3), (13, 2), (14, 5), (12, 6)]  # (n, seed), all simple
+STAR_SIZE = 8  # vertices at 2..8 from the origin: features of about 1, four grid spacings
 
-def _grid_check(vertices, radius: Fraction, spacing: Fraction, above: float) -> int:
+
+@dataclass
+class Tally:
+    """Grasps seen, checked on the upper side (all must be) and on both sides."""
+
+    grasps: int = 0
+    upper: int = 0
+    both: int = 0
+    cases: list[str] = field(default_factory=list)
+
+    def add(self, other: Tally, label: str) -> None:
+        self.grasps += other.grasps
+        self.upper += other.upper
+        self.both += other.both
+        self.cases.append(f"{label}: {other.both}/{other.grasps}")
+
+    def summary(self) -> str:
+        return (
+            f"{self.both} of {self.grasps} grasps checked on both sides, {self.upper} above; "
+            + ", ".join(self.cases)
+        )
+
+
+def _d2(p, q) -> Fraction:
+    return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2
+
+
+def grid_check(vertices, radius: Fraction, spacing: Fraction = SPACING) -> Tally:
+    """Order and grid checks for every disc grasp of ``vertices`` at ``radius``."""
     polygon = Polygon(vertices)
-    grid = DiscEscapeGrid(list(polygon.vertices), radius, spacing, margin=3)
-    checked = 0
-    for capture in disc_captures(analyse_disc(polygon, radius), max_samples=64):
+    captures = disc_captures(analyse_disc(polygon, radius), max_samples=64)
+    tally = Tally()
+    if not captures:
+        return tally
+    for capture in captures:
+        assert capture.upper is not None, capture.reason
+        assert (capture.upper.squared - capture.lower.squared).sign() >= 0, capture.grasp
+        assert (capture.lower.squared - capture.grasp.distance2).sign() >= 0, capture.grasp
+        if capture.grasp.interval is not None:  # the local hi, where proven, is caged too
+            assert (capture.upper.squared - capture.grasp.interval.hi2).sign() >= 0
+    top = max(float(c.upper.value) for c in captures if c.upper is not None)
+    slack = ALLOWANCE * spacing
+    cap = Fraction(top) + 2 * slack + 1
+    grid = DiscEscapeGrid(list(polygon.vertices), radius, spacing, margin=3, cap=cap)
+    for capture in captures:
         assert capture.upper is not None
-        start = tuple(grid.nearest_free((float(x), float(y))) for x, y in capture.grasp.fingers)
-        lower, upper = float(capture.lower.value), float(capture.upper.value)
-        (px, py), (qx, qy) = start
-        if float((px - qx) ** 2 + (py - qy) ** 2) < (lower * 0.99) ** 2:
-            # the grid's start fits below the lower end: the caging claim can be tested
-            assert not grid.escapes(start, lower * 0.99), capture.grasp
-            checked += 1
-        assert grid.escapes(start, upper * above), capture.grasp
-    return checked
+        fingers = [(float(x), float(y)) for x, y in capture.grasp.fingers]
+        starts = list(itertools.product(*(grid.near_free(f, 8) for f in fingers)))
+        fits = False
+        upper_float = float(capture.upper.value)
+        for start in starts:
+            level2 = grid.escape_level2(start)
+            opening2 = _d2(*start)
+            where = (capture.grasp, start, level2)
+            bound = max(upper_float, float(opening2) ** 0.5) + float(slack)
+            assert level2 is not None and float(level2) ** 0.5 <= bound, where
+            if (capture.lower.squared - opening2).sign() > 0 and (
+                capture.lower.squared - capture.grasp.distance2
+            ).sign() > 0:
+                fits = True
+                assert (capture.lower.squared - level2).sign() <= 0, ("below lower", *where)
+        tally.grasps += 1
+        tally.upper += 1
+        tally.both += fits
+    return tally
+
+
+def _example(name: str) -> list[list[object]]:
+    return json.loads((ROOT / "examples" / f"{name}.json").read_text())["vertices"]
 
 
 def test_notched_rectangle_escapes_only_above_six_plus_two_r() -> None:
@@ -54,33 +142,36 @@ def test_notched_rectangle_escapes_only_above_six_plus_two_r() -> None:
 
 @pytest.mark.parametrize(
     ("vertices", "radius"),
-    [(STAR10, Fraction(1, 2)), (STAR10, Fraction(1))],
+    [(STAR10, Fraction(1, 2)), (STAR10, Fraction(1)), (STAR12, Fraction(1)), (STAR12, Fraction(2))],
+    ids=["star10-1/2", "star10-1", "star12-1", "star12-2"],
 )
 def test_stars_escape_between_the_bracket_ends(vertices, radius) -> None:
-    """Grid spacing 1/4: a grid path pays a few per cent on slanted edges and in passages
-    only a little wider than the disc, hence the 10 per cent above ``upper`` (at spacing 1/2
-    one star10 grasp needs 30 per cent)."""
-    assert _grid_check(vertices, radius, Fraction(1, 4), above=1.10) >= 1
+    tally = grid_check(vertices, radius)
+    assert tally.grasps >= 1 and 2 * tally.both >= tally.grasps, tally.summary()
 
 
-@pytest.mark.parametrize("radius", [Fraction(1), Fraction(2)])
-def test_star12_brackets_at_larger_radii(radius: Fraction) -> None:
-    """Star12's grid at spacing 1/4 is too slow for the suite; its brackets are checked for
-    order (lower <= upper, local hi <= upper) at two more radii."""
-    assert check_brackets(Polygon(STAR12), radius, max_samples=64) >= 1
+def test_bundled_examples_escape_between_the_bracket_ends() -> None:
+    """Every bundled example at r = 1/10 and 1/2 (t-shape has no disc grasps at either)."""
+    total = Tally()
+    for name, radius in itertools.product(EXAMPLES, RADII):
+        try:
+            tally = grid_check(_example(name), radius)
+        except PolygonError as error:  # the grown boundary touches itself: nothing to bracket
+            total.cases.append(f"{name} r={radius}: skipped ({error})")
+            continue
+        total.add(tally, f"{name} r={radius}")
+    assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
 
 
-@pytest.mark.parametrize("name", ["notched-rectangle", "fork", "t-shape", "flanged-bar",
-                                  "overhang-notch", "dovetail", "lambda-notch"])  # fmt: skip
-@pytest.mark.parametrize("radius", [Fraction(1, 10), Fraction(1, 2)])
-def test_bundled_examples_have_ordered_brackets(name: str, radius: Fraction) -> None:
-    """lower <= upper and the proven local hi <= upper on every bundled example."""
-    import json
-
-    from exactcap.errors import PolygonError
-
-    vertices = json.loads((ROOT / "examples" / f"{name}.json").read_text())["vertices"]
-    try:
-        check_brackets(Polygon(vertices), radius, max_samples=64)
-    except PolygonError as error:  # the grown boundary touches itself: nothing to bracket
-        pytest.skip(str(error))
+def test_random_stars_escape_between_the_bracket_ends() -> None:
+    """Random stars (10 to 14 integer vertices at 2..8 from the origin) at r = 1/10, 1/2."""
+    total = Tally()
+    for (n, seed), radius in itertools.product(STARS, RADII):
+        vertices = random_star_polygon(n, seed, radius=STAR_SIZE)
+        try:
+            tally = grid_check(vertices, radius)
+        except PolygonError as error:
+            total.cases.append(f"star({n}, {seed}) r={radius}: skipped ({error})")
+            continue
+        total.add(tally, f"star({n}, {seed}) r={radius}")
+    assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
