@@ -265,16 +265,31 @@ class DiscEscapeGrid:
                     for c in sorted(lines, reverse=step < 0)
                 ]
             )
-        while True:
-            before = level.copy()
-            for sweep in sweeps:
+        # dirty[d, p]: row p (the first centre at p) changed since it last fed direction d
+        dirty = np.ones((len(sweeps), size), dtype=bool)
+        changed = True
+        while changed:
+            changed = False
+            for direction, sweep in enumerate(sweeps):
                 for sources, targets in sweep:
-                    level[targets] = np.minimum(
-                        level[targets], np.maximum(level[sources], weight[targets])
-                    )
-            np.minimum(level, level.T.copy(), out=level)
-            if np.array_equal(before, level):
-                break
+                    pick = dirty[direction, sources]
+                    if not pick.any():
+                        continue
+                    fed, fedto = sources[pick], targets[pick]
+                    dirty[direction, fed] = False
+                    old = level[fedto]
+                    new = np.minimum(old, np.maximum(level[fed], weight[fedto]))
+                    rows = (new < old).any(axis=1)
+                    if rows.any():
+                        level[fedto[rows]] = new[rows]
+                        dirty[:, fedto[rows]] = True
+                        changed = True
+            swapped = level.T.copy()  # the second centre's moves are the first's, swapped
+            rows = (swapped < level).any(axis=1)
+            if rows.any():
+                np.minimum(level, swapped, out=level)
+                dirty[:, rows] = True
+                changed = True
         self._levels = level
         return level
 
