@@ -306,32 +306,51 @@ class DiscEscapeGrid:
         return level2 is not None and level2 <= Fraction(opening) ** 2
 
     def nearest_free(self, point: tuple[float, float]) -> Point:
-        """The free grid point nearest to ``point`` whose straight join to it keeps ``r``
-        from the polygon in doubles (a start for the search; floats choose, decide nothing),
-        else the nearest free grid point."""
-        return self.near_free(point, 1)[0]
+        """The first of :meth:`near_free`, else the nearest free grid point to ``point``."""
+        joined = self.near_free(point, 1)
+        if joined:
+            return joined[0]
+        h = float(self.spacing)
+        return self.points[
+            int(np.argmin((self.ci * h - point[0]) ** 2 + (self.cj * h - point[1]) ** 2))
+        ]
 
     def near_free(self, point: tuple[float, float], count: int) -> list[Point]:
         """Up to ``count`` free grid points within ``2 h`` of the nearest one to ``point``,
-        nearest first, whose straight joins to ``point`` keep ``r`` from the polygon in
-        doubles; the nearest free grid point if none does. Floats choose, decide nothing."""
+        nearest first, whose straight joins to ``point`` keep ``r`` from every edge in
+        doubles (to a relative ``1e-9``: ``point`` may touch the polygon's grown boundary).
+        Floats choose starts for the search; they decide nothing about its levels."""
         h = float(self.spacing)
         xs, ys = self.ci * h, self.cj * h
         d2 = (xs - point[0]) ** 2 + (ys - point[1]) ** 2
         order = np.argsort(d2)
         r2 = float(self.radius) ** 2 * (1 - 1e-9)
         reach = (math.sqrt(d2[order[0]]) + 2 * h) ** 2
+        a = (
+            np.array([float(e[0][0]) for e in self.edges]),
+            np.array([float(e[0][1]) for e in self.edges]),
+        )
+        b = (
+            np.array([float(e[1][0]) for e in self.edges]),
+            np.array([float(e[1][1]) for e in self.edges]),
+        )
+        p = (np.full_like(a[0], point[0]), np.full_like(a[0], point[1]))
         out: list[Point] = []
         for k in order[: 16 * count]:
             if d2[k] > reach or len(out) == count:
                 break
-            join = (np.linspace(point[0], xs[k], 17), np.linspace(point[1], ys[k], 17))
-            if all(
-                _float_point_d2(*join, *(float(c) for c in (*a, *b))).min() >= r2
-                for a, b in self.edges
-            ):
+            q = (np.full_like(a[0], xs[k]), np.full_like(a[0], ys[k]))
+            join = np.minimum.reduce(
+                [
+                    _float_point_d2(*p, *a, *b),
+                    _float_point_d2(*q, *a, *b),
+                    _float_point_d2(*a, *p, *q),
+                    _float_point_d2(*b, *p, *q),
+                ]
+            )
+            if (join >= r2).all() and not _float_crosses(p, q, a, b).any():
                 out.append(self.points[int(k)])
-        return out or [self.points[int(order[0])]]
+        return out
 
     def _cell(self, point: Point) -> tuple[int, int]:
         i, j = point[0] / self.spacing, point[1] / self.spacing

@@ -24,6 +24,11 @@ compared with the bracket:
   these polygons (openings 4 to 35, ``h = 1/4``) that is a factor 1.04 to 1.3 above
   ``upper``; the worst seen is ``3.6 h`` (overhang-notch's notch grasps).
 
+A grasp is checked on both sides when every finger has a joined start and some start fits
+below ``lower``; the rest are checked on the upper side only (at ``h = 1/4``: brackets within
+a few per cent of ``|g|``, or a finger deep in a notch narrower than the grid). Last counted:
+18 of 24 example grasps and 37 of 47 random-star grasps on both sides, all on the upper.
+
 Every grasp is also checked for order: ``|g| <= lower <= upper`` and the proven local
 ``hi <= upper``. The counts of grasps checked on both sides are asserted, so the tests are
 not vacuous.
@@ -50,6 +55,10 @@ from tests.helpers import NOTCHED_RECTANGLE, ROOT, as_fractions
 pytestmark = pytest.mark.slow
 
 SPACING = Fraction(1, 4)
+# overhang-notch's brackets at r = 1/2 are only 1 to 4 per cent above |g|: at h = 1/4 no start
+# fits below lower, at 1/8 three of four do (19 s; at r = 1/10 it would take 40 s, and two of
+# four fit at 1/4 already)
+FINER = {("overhang-notch", Fraction(1, 2)): Fraction(1, 8)}
 ALLOWANCE = 5  # grid spacings above max(|s|, upper): the module docstring
 EXAMPLES = ["notched-rectangle", "fork", "t-shape", "flanged-bar", "overhang-notch", "dovetail",
             "lambda-notch"]  # fmt: skip
@@ -104,7 +113,13 @@ def grid_check(vertices, radius: Fraction, spacing: Fraction = SPACING) -> Tally
     for capture in captures:
         assert capture.upper is not None
         fingers = [(float(x), float(y)) for x, y in capture.grasp.fingers]
-        starts = list(itertools.product(*(grid.near_free(f, 8) for f in fingers)))
+        near = [grid.near_free(f, 8) for f in fingers]
+        joined = all(near)  # else no start is joined to the grasp: the upper side only
+        starts = (
+            list(itertools.product(*near))
+            if joined
+            else [tuple(grid.nearest_free(f) for f in fingers)]
+        )
         fits = False
         upper_float = float(capture.upper.value)
         for start in starts:
@@ -113,9 +128,11 @@ def grid_check(vertices, radius: Fraction, spacing: Fraction = SPACING) -> Tally
             where = (capture.grasp, start, level2)
             bound = max(upper_float, float(opening2) ** 0.5) + float(slack)
             assert level2 is not None and float(level2) ** 0.5 <= bound, where
-            if (capture.lower.squared - opening2).sign() > 0 and (
-                capture.lower.squared - capture.grasp.distance2
-            ).sign() > 0:
+            if (
+                joined
+                and (capture.lower.squared - opening2).sign() > 0
+                and (capture.lower.squared - capture.grasp.distance2).sign() > 0
+            ):
                 fits = True
                 assert (capture.lower.squared - level2).sign() <= 0, ("below lower", *where)
         tally.grasps += 1
@@ -155,11 +172,12 @@ def test_bundled_examples_escape_between_the_bracket_ends() -> None:
     total = Tally()
     for name, radius in itertools.product(EXAMPLES, RADII):
         try:
-            tally = grid_check(_example(name), radius)
+            tally = grid_check(_example(name), radius, FINER.get((name, radius), SPACING))
         except PolygonError as error:  # the grown boundary touches itself: nothing to bracket
             total.cases.append(f"{name} r={radius}: skipped ({error})")
             continue
         total.add(tally, f"{name} r={radius}")
+    print(total.summary())  # shown with -s
     assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
 
 
@@ -174,4 +192,5 @@ def test_random_stars_escape_between_the_bracket_ends() -> None:
             total.cases.append(f"star({n}, {seed}) r={radius}: skipped ({error})")
             continue
         total.add(tally, f"star({n}, {seed}) r={radius}")
+    print(total.summary())  # shown with -s
     assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
