@@ -15,9 +15,10 @@ What is exact, and why an escape found is real:
   clear cases: a squared distance computed in doubles from coordinates at most ``M`` in size
   is within about ``64 * 2**-53 * M**2`` of the true one, far inside the margin
   ``1e-9 * (1 + M**2)``; every pair (point or move, edge) whose float distance is within
-  that margin of ``r`` (or whose float segments cross) is decided with Fractions
-  (``_point_segment_d2``, ``_segment_d2``). So a free move really keeps the disc centre more
-  than ``r`` from the polygon, and a free point really is one.
+  that margin of ``r``, or whose segments cross in doubles or have an orientation within
+  the margin of 0 (its sign unsure), is decided with Fractions (``_point_segment_d2``,
+  ``_segment_d2``). So a free move really keeps the disc centre more than ``r`` from the
+  polygon, and a free point really is one.
 * Openings are integers: grid points are ``h`` times integer cells, so a squared opening is
   ``h**2`` times an integer, and the levels are computed in integers (clipped at ``cap``:
   a level equal to ``cap`` means "at least ``cap``", no escape below it).
@@ -28,9 +29,10 @@ What is exact, and why an escape found is real:
   sweeps' fixed point the levels are the exact grid minimum, so none below a claimed lower
   bound is evidence (a finer grid might find one), not proof.
 
-The grid's start for a grasp (its fingers' nearest free grid points, chosen with floats)
-is only near the grasp, not joined to it by a checked motion: comparisons with the bracket
-allow for that (``tests/cages/test_disc_escape_grid.py``).
+Starts for a grasp (:meth:`DiscEscapeGrid.near_free`: free grid points near its fingers
+whose straight joins to them keep ``r`` from the polygon) are chosen and joined in doubles
+only: what the joins give the comparisons with a bracket is argued, and relies on, in
+``tests/cages/test_disc_escape_grid.py``.
 
 Cost: the construction is O(N n) float distances for N grid points and n edges, with the
 few near-``r`` cases exact. The levels are an N x N integer array (uint16 while ``cap`` in
@@ -88,13 +90,17 @@ def _float_point_d2(px: Array, py: Array, ax: Array, ay: Array, bx: Array, by: A
     return ex * ex + ey * ey
 
 
-def _float_crosses(p: Array, q: Array, a: Array, b: Array) -> Array:
-    """Whether segments pq and ab (pairs of (x, y) double arrays) cross properly, in doubles."""
+def _float_crosses(p: Array, q: Array, a: Array, b: Array, tol: float) -> tuple[Array, Array]:
+    """Whether segments pq and ab (pairs of (x, y) double arrays) cross properly, in doubles,
+    and whether any of the four orientations is within ``tol`` of 0 (its sign unsure)."""
 
     def orient(u: Array, v: Array, w: Array) -> Array:
-        return np.sign((v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]))
+        return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0])
 
-    return (orient(p, q, a) * orient(p, q, b) < 0) & (orient(a, b, p) * orient(a, b, q) < 0)
+    values = [orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)]
+    s = [np.sign(v) for v in values]
+    crossing = (s[0] * s[1] < 0) & (s[2] * s[3] < 0)
+    return crossing, np.logical_or.reduce([np.abs(v) <= tol for v in values])
 
 
 class DiscEscapeGrid:
@@ -206,10 +212,14 @@ class DiscEscapeGrid:
                     _float_point_d2(*b, *p, *q),
                 ]
             )
-            crossing = _float_crosses(p, q, a, b)
+            # a segment distance is at most each end's distance, and is the least of them
+            # unless the segments cross: decided in doubles when every orientation's sign is
+            # sure and every distance is clear of r**2 by the margin, else exactly
+            crossing, degenerate = _float_crosses(p, q, a, b, tol)
             r2f = r * r
-            blocked[rows[(seg < r2f - tol) & ~crossing]] = True
-            unsure = (np.abs(seg - r2f) <= tol) | crossing
+            sure = seg < r2f - tol
+            blocked[rows[sure]] = True
+            unsure = ~sure & ((seg <= r2f + tol) | crossing | degenerate)
             r2 = self.radius * self.radius
             for move, edge in zip(rows[unsure], cols[unsure], strict=True):
                 if blocked[move]:
@@ -348,7 +358,7 @@ class DiscEscapeGrid:
                     _float_point_d2(*b, *p, *q),
                 ]
             )
-            if (join >= r2).all() and not _float_crosses(p, q, a, b).any():
+            if (join >= r2).all() and not _float_crosses(p, q, a, b, 0.0)[0].any():
                 out.append(self.points[int(k)])
         return out
 
