@@ -15,7 +15,10 @@ def random_star_polygon(n: int, seed: int = 0, radius: int = 10**6) -> list[tupl
     Angles are ``n`` evenly spaced slots jittered within their slot (so every angular gap
     stays below a half-turn and the polygon is simple), radii uniform in
     ``[radius/4, radius]``: about half of the vertices come out concave. Floats only pick
-    the input; the polygon itself is exact integers.
+    the input; the polygon itself is exact integers. Rounding to integers can break that
+    when ``radius`` is small next to ``n`` (at ``radius = 8``, ``n = 13`` seed 4 repeats a
+    vertex and ``n = 11`` seed 2 has a straight one): callers with small radii pick seeds
+    that give simple polygons (``Polygon`` refuses the others).
     """
     rng = random.Random(seed)
     points: list[tuple[int, int]] = []
