@@ -176,31 +176,36 @@ def test_boxes_of_the_same_point_always_meet(points: list[tuple[Fraction, Fracti
     assert meeting_pairs(boxes).diagonal().all()
 
 
-@settings(max_examples=200, deadline=None)
-@given(
-    st.lists(
-        st.tuples(
-            st.sampled_from(["ray", "line"]),
-            *(st.integers(-50, 50).map(Fraction) for _ in range(4)),
-            st.tuples(st.integers(-5, 5), st.integers(-5, 5)).filter(lambda u: u != (0, 0)),
-        ),
-        min_size=1,
-        max_size=8,
-    )
+#: IV-B candidates: a ray or line through a small integer point along a small direction.
+candidate_rows = st.lists(
+    st.tuples(
+        st.sampled_from(["ray", "line"]),
+        *(st.integers(-50, 50).map(Fraction) for _ in range(4)),
+        st.tuples(st.integers(-5, 5), st.integers(-5, 5)).filter(lambda u: u != (0, 0)),
+    ),
+    min_size=1,
+    max_size=8,
 )
+
+
+def _exact_candidate(
+    kind: str, p: tuple[Fraction, Fraction], o: tuple[Fraction, Fraction], u: tuple[int, int]
+) -> Fraction:
+    """The squared distance from ``p`` to the ray (or line) from ``o`` along ``u``, in Fractions."""
+    dx, dy = p[0] - o[0], p[1] - o[1]
+    if kind == "ray" and dx * u[0] + dy * u[1] <= 0:
+        return dx * dx + dy * dy
+    cross = u[0] * dy - u[1] * dx
+    return cross * cross / (u[0] ** 2 + u[1] ** 2)
+
+
+@settings(max_examples=200, deadline=None)
+@given(candidate_rows)
 def test_every_least_candidate_is_kept(rows: list[tuple]) -> None:  # type: ignore[type-arg]
     candidates = [(kind, (px, py), (ox, oy), u) for kind, px, py, ox, oy, u in rows]
     keep = possibly_least(candidates, PointDoubles())  # type: ignore[arg-type]
 
-    def exact(kind: str, p: tuple[Fraction, Fraction], o: tuple[Fraction, Fraction],
-              u: tuple[int, int]) -> Fraction:  # fmt: skip
-        dx, dy = p[0] - o[0], p[1] - o[1]
-        if kind == "ray" and dx * u[0] + dy * u[1] <= 0:
-            return dx * dx + dy * dy
-        cross = u[0] * dy - u[1] * dx
-        return cross * cross / (u[0] ** 2 + u[1] ** 2)
-
-    values = [exact(*c) for c in candidates]  # type: ignore[arg-type]
+    values = [_exact_candidate(*c) for c in candidates]  # type: ignore[arg-type]
     least = min(values)
     assert all(keep[k] for k, value in enumerate(values) if value == least)
 
@@ -286,15 +291,7 @@ def test_pairs_the_filters_prove_pass_exactly(
 
 @settings(max_examples=200, deadline=None)
 @given(
-    st.lists(
-        st.tuples(
-            st.sampled_from(["ray", "line"]),
-            *(st.integers(-50, 50).map(Fraction) for _ in range(4)),
-            st.tuples(st.integers(-5, 5), st.integers(-5, 5)).filter(lambda u: u != (0, 0)),
-        ),
-        min_size=1,
-        max_size=8,
-    ),
+    candidate_rows,
     st.tuples(*(st.integers(-20, 20).map(Fraction) for _ in range(4))),
 )
 def test_width_bounds_enclose_the_exact_width(rows: list[tuple], ends: tuple) -> None:  # type: ignore[type-arg]
@@ -303,16 +300,8 @@ def test_width_bounds_enclose_the_exact_width(rows: list[tuple], ends: tuple) ->
     m, n = (ends[0], ends[1]), (ends[2], ends[3])
     (least,) = least_candidates([candidates], [(m, n)], PointDoubles())  # type: ignore[list-item]
 
-    def exact(kind: str, p: tuple[Fraction, Fraction], o: tuple[Fraction, Fraction],
-              u: tuple[int, int]) -> Fraction:  # fmt: skip
-        dx, dy = p[0] - o[0], p[1] - o[1]
-        if kind == "ray" and dx * u[0] + dy * u[1] <= 0:
-            return dx * dx + dy * dy
-        cross = u[0] * dy - u[1] * dx
-        return cross * cross / (u[0] ** 2 + u[1] ** 2)
-
     tower = SqrtTower()
-    hi2 = min(exact(*c) for c in candidates)  # type: ignore[arg-type]
+    hi2 = min(_exact_candidate(*c) for c in candidates)  # type: ignore[arg-type]
     lo2 = (m[0] - n[0]) ** 2 + (m[1] - n[1]) ** 2
     width = tower.sqrt(hi2) - tower.sqrt(lo2)
     low, high = least.width_bounds
