@@ -10,8 +10,9 @@ is identical; the filter only decides what need not be computed.
 
 The other way round, a pair whose strict conditions are all *certainly* true (every lower
 bound ``> 0``) is marked ``certain``: its exact test would pass, so the caller may skip it
-(:mod:`exactcap.discs.equilibria` does; the type-1 and type-2 tests, which also build the
-grasp's interval, run exactly). Exact ties (a zero cross product) are never certain.
+(:mod:`exactcap.discs.equilibria` does, and :mod:`exactcap.discs.grasps` for the type-1
+kind; the type-2 test, which also finds the foot, runs exactly). Exact ties (a zero cross
+product) are never certain.
 
 The conditions mirrored (each strict, ``> 0``, so a pair is dropped when the quantity is
 certainly ``<= 0``): type 1, the four cross products of the cone tests for the squeezing
@@ -244,7 +245,7 @@ def type2_pairs(floats: FeatureFloats) -> Pairs:
 
 
 def _within_arcs(floats: FeatureFloats, index: Any, w: _Vectors) -> _Test:
-    """Does direction ``w`` from each arc's centre point strictly inside the arc?"""
+    """Does direction ``w`` from each arc's centre point strictly into the arc?"""
     return _inside(floats.first.take(index), floats.last.take(index), w)
 
 
