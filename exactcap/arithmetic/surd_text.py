@@ -11,6 +11,7 @@ Complexity: linear in the terms and the digits written; the bound is O(terms).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
 from typing import Any, Protocol
 
@@ -31,15 +32,17 @@ def _digits_at_least(value: int) -> int:
     return (value.bit_length() - 1) * 30102 // 100000 + 1
 
 
-def text_length_at_least(terms: Terms) -> int:
+def text_length_at_least(terms: Terms, name_length: Callable[[int], int] | None = None) -> int:
     """A lower bound on ``len(format_terms(tower, terms))`` (see there): every term's
-    coefficient digits, one character per symbol name and the separators between."""
+    coefficient digits, each symbol's name (at least ``name_length(symbol)`` characters,
+    else one) and the separators between."""
     if not terms:
         return 1
     total = 3 * (len(terms) - 1)  # " + " or " - " between terms
     for monomial, coefficient in terms.items():
         numerator, denominator = abs(int(coefficient.numerator)), int(coefficient.denominator)
-        names = 2 * len(monomial) - 1 if monomial else 0  # "a*b*c", names one character each
+        names = len(monomial) - 1 if monomial else 0  # the "*" of "a*b*c"
+        names += sum(map(name_length, monomial)) if name_length else len(monomial)
         if not monomial:
             total += _digits_at_least(numerator)
             total += 1 + _digits_at_least(denominator) if denominator != 1 else 0

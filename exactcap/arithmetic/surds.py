@@ -78,6 +78,7 @@ class SqrtTower(Scoped):
     def __init__(self) -> None:
         self._radicands: list[Surd] = []
         self._names: list[str | None] = []  # None: not formatted yet (see name())
+        self._name_bounds: dict[int, int] = {}  # lower bounds of names not yet formatted
         self._names_view: tuple[str, ...] = ()
         self._keys: dict[object, int] = {}
         self._enclosures: dict[tuple[int, int], tuple[int, int]] = {}
@@ -194,6 +195,20 @@ class SqrtTower(Scoped):
         if name is None:
             name = self._names[symbol] = f"sqrt({self._radicands[symbol]})"
         return name
+
+    def name_length_at_least(self, symbol: int) -> int:
+        """A lower bound on ``len(self.name(symbol))``, without formatting a name not yet
+        formatted: ``sqrt(`` and ``)`` around at least the radicand's bound. O(terms)."""
+        name = self._names[symbol]
+        if name is not None:
+            return len(name)
+        bound = self._name_bounds.get(symbol)
+        if bound is None:
+            radicand = self._radicands[symbol].terms
+            bound = self._name_bounds[symbol] = 6 + text_length_at_least(
+                radicand, self.name_length_at_least
+            )
+        return bound
 
     def radicand(self, symbol: int) -> Surd:
         """The radicand of symbol ``symbol``."""
@@ -362,8 +377,9 @@ class Surd(SignOrdered):
 
     def text_longer_than(self, limit: int) -> bool:
         """Whether ``len(str(self)) > limit``, without formatting when a cheap lower bound
-        on the length (digits from bit lengths, one character per symbol name) decides."""
-        return text_length_at_least(self.terms) > limit or len(str(self)) > limit
+        on the length (digits from bit lengths, symbol names bounded the same way) decides."""
+        bound = text_length_at_least(self.terms, self.tower.name_length_at_least)
+        return bound > limit or len(str(self)) > limit
 
     def __repr__(self) -> str:
         return f"Surd({self})"

@@ -149,6 +149,12 @@ def test_the_text_length_bound_never_exceeds_the_text(
         value = value + tower.sqrt(radicand) * coefficient
     if nested and terms:
         value = value + tower.sqrt(value * value + 1) * terms[0][0]
+    # the bounds first, while nested names are not formatted yet (str formats and keeps them)
+    bound = text_length_at_least(value.terms, tower.name_length_at_least)
+    plain_bound = text_length_at_least(value.terms)
+    longer = value.text_longer_than(limit)
     text = str(value)
-    assert text_length_at_least(value.terms) <= len(text)
-    assert value.text_longer_than(limit) == (len(text) > limit)
+    assert plain_bound <= bound <= len(text)
+    assert longer == (len(text) > limit)
+    for symbol in range(len(tower.symbols)):
+        assert tower.name_length_at_least(symbol) == len(tower.name(symbol))  # formatted now
