@@ -1,12 +1,15 @@
-"""The text of a surd: its terms written out, and a cheap lower bound on that text's length.
+"""The text of a surd: its terms written out, its symbols' names, and cheap lower bounds
+on those texts' lengths.
 
 A surd's terms are written smallest monomial first, ``4 + sqrt(2)/5``, each coefficient in
 lowest terms and of any size (:func:`exactcap.arithmetic.rationals.integer_text`), each
-symbol by its tower's name. Reports that show an exact value only when it is short ask
+symbol by its tower's name, ``sqrt(radicand)`` (:class:`SymbolNames`, formatted on first
+use). Reports that show an exact value only when it is short ask
 :func:`text_length_at_least` first, so that a long value is never written out just to be
 measured.
 
-Complexity: linear in the terms and the digits written; the bound is O(terms).
+Complexity: linear in the terms and the digits written; the bounds are O(terms) (a nested
+name's bound once per symbol).
 """
 
 from __future__ import annotations
@@ -17,13 +20,57 @@ from typing import Any, Protocol
 
 from exactcap.arithmetic.rationals import format_rational, integer_text
 
-__all__ = ["format_terms", "text_length_at_least"]
+__all__ = ["SymbolNames", "format_terms", "text_length_at_least"]
 
 Terms = dict[tuple[int, ...], Any]
 
 
 class _Named(Protocol):
     def name(self, symbol: int) -> str: ...
+
+
+class SymbolNames:
+    """The printable names of a tower's symbols, ``sqrt(radicand)``.
+
+    A name is formatted on first use and kept (most symbols of a large analysis are never
+    printed); :meth:`length_at_least` bounds a name's length without formatting it.
+    ``radicands`` is the tower's own list (symbol ``k``'s radicand at ``k``), shared.
+    """
+
+    def __init__(self, radicands: list[Any]) -> None:
+        self._radicands = radicands
+        self._names: list[str | None] = []  # None: not formatted yet
+        self._bounds: dict[int, int] = {}  # lower bounds of names not formatted yet
+        self._all: tuple[str, ...] = ()
+
+    def add(self, name: str | None) -> None:
+        """The next symbol's name (None: format it from its radicand when asked)."""
+        self._names.append(name)
+
+    def all(self) -> tuple[str, ...]:
+        """Every name, in order (rebuilt only after a new symbol)."""
+        if len(self._all) != len(self._names):
+            self._all = tuple(self.name(k) for k in range(len(self._names)))
+        return self._all
+
+    def name(self, symbol: int) -> str:
+        """The name of ``symbol``, formatted now if it was not."""
+        name = self._names[symbol]
+        if name is None:
+            name = self._names[symbol] = f"sqrt({self._radicands[symbol]})"
+        return name
+
+    def length_at_least(self, symbol: int) -> int:
+        """A lower bound on ``len(self.name(symbol))`` that formats nothing new: the length
+        of a formatted name, else ``sqrt(`` and ``)`` around the radicand's bound (kept)."""
+        name = self._names[symbol]
+        if name is not None:
+            return len(name)
+        bound = self._bounds.get(symbol)
+        if bound is None:
+            terms = self._radicands[symbol].terms
+            bound = self._bounds[symbol] = 6 + text_length_at_least(terms, self.length_at_least)
+        return bound
 
 
 def _digits_at_least(value: int) -> int:

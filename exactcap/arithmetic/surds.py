@@ -44,7 +44,7 @@ from gmpy2 import mpq
 from exactcap.arithmetic.ordering import Scoped, SignOrdered, decision_site
 from exactcap.arithmetic.radicals import nearest_float
 from exactcap.arithmetic.rationals import integer_text
-from exactcap.arithmetic.surd_text import format_terms, text_length_at_least
+from exactcap.arithmetic.surd_text import SymbolNames, format_terms, text_length_at_least
 
 __all__ = [
     "ExactDecision",
@@ -77,9 +77,7 @@ class SqrtTower(Scoped):
 
     def __init__(self) -> None:
         self._radicands: list[Surd] = []
-        self._names: list[str | None] = []  # None: not formatted yet (see name())
-        self._name_bounds: dict[int, int] = {}  # lower bounds of names not yet formatted
-        self._names_view: tuple[str, ...] = ()
+        self._names = SymbolNames(self._radicands)
         self._keys: dict[object, int] = {}
         self._enclosures: dict[tuple[int, int], tuple[int, int]] = {}
         self._products: dict[
@@ -177,38 +175,22 @@ class SqrtTower(Scoped):
     def _new_symbol(self, key: object, radicand: Surd, name: str | None) -> int:
         index = len(self._radicands)
         self._radicands.append(radicand)
-        self._names.append(name)
+        self._names.add(name)
         self._keys[key] = index
         return index
 
     @property
     def symbols(self) -> tuple[str, ...]:
-        """Printable names of the symbols, in order (rebuilt only after a new symbol)."""
-        if len(self._names_view) != len(self._names):
-            self._names_view = tuple(self.name(k) for k in range(len(self._names)))
-        return self._names_view
+        """Printable names of the symbols, in order (:class:`SymbolNames`)."""
+        return self._names.all()
 
     def name(self, symbol: int) -> str:
-        """The printable name of ``symbol``, ``sqrt(radicand)``, formatted on first use (most
-        symbols of a large analysis are never printed)."""
-        name = self._names[symbol]
-        if name is None:
-            name = self._names[symbol] = f"sqrt({self._radicands[symbol]})"
-        return name
+        """The printable name of ``symbol``, ``sqrt(radicand)``, formatted on first use."""
+        return self._names.name(symbol)
 
     def name_length_at_least(self, symbol: int) -> int:
-        """A lower bound on ``len(self.name(symbol))``, without formatting a name not yet
-        formatted: ``sqrt(`` and ``)`` around at least the radicand's bound. O(terms)."""
-        name = self._names[symbol]
-        if name is not None:
-            return len(name)
-        bound = self._name_bounds.get(symbol)
-        if bound is None:
-            radicand = self._radicands[symbol].terms
-            bound = self._name_bounds[symbol] = 6 + text_length_at_least(
-                radicand, self.name_length_at_least
-            )
-        return bound
+        """A lower bound on ``len(self.name(symbol))`` that formats nothing new."""
+        return self._names.length_at_least(symbol)
 
     def radicand(self, symbol: int) -> Surd:
         """The radicand of symbol ``symbol``."""
