@@ -13,8 +13,10 @@ from __future__ import annotations
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
+from fractions import Fraction
+from typing import Any
 
-__all__ = ["Scoped", "SignOrdered", "decision_site"]
+__all__ = ["Scoped", "SignOrdered", "decision_site", "sign"]
 
 
 class Scoped:
@@ -79,6 +81,14 @@ _ARITHMETIC = frozenset(
     {"sign", "_sign", "_compare", "record", "_log", "__eq__", "__ne__", "__lt__", "__le__",
      "__gt__", "__ge__", "__bool__", "sqrt", "decision_site", "<lambda>", "<genexpr>"}
 )  # fmt: skip
+
+
+def sign(value: Any) -> int:
+    """-1, 0 or 1: of an int or Fraction by comparison, of any other number (a surd, the float
+    twin's bounded float) by its own ``sign()``, one decision. O(1) for rationals."""
+    if isinstance(value, (int, Fraction)):
+        return (value > 0) - (value < 0)
+    return int(value.sign())
 
 
 def decision_site() -> str:

@@ -46,6 +46,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
+from exactcap.arithmetic.ordering import sign
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
 from exactcap.cages.capture import FreeSpaceCover
 from exactcap.cages.disc_chains import (
@@ -334,7 +335,7 @@ def _locate(cover: FreeSpaceCover, point: SurdPoint | Point) -> int:
     for t in sorted(range(len(tri.triangles)), key=gap):
         corners = tri.triangles[t]
         if all(
-            _sign(
+            sign(
                 (tri.xs[w] - tri.xs[u]) * (py - tri.ys[u])
                 - (tri.ys[w] - tri.ys[u]) * (px - tri.xs[u])
             )
@@ -343,12 +344,6 @@ def _locate(cover: FreeSpaceCover, point: SurdPoint | Point) -> int:
         ):
             return t
     raise InvariantError("a finger is in no free-space triangle")
-
-
-def _sign(value: Surd | Fraction | int) -> int:
-    if isinstance(value, Surd):
-        return value.sign()
-    return (value > 0) - (value < 0)
 
 
 # -- the segment checks ------------------------------------------------------------------------

@@ -42,6 +42,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from exactcap.arithmetic.ordering import sign
 from exactcap.arithmetic.rationals import format_rational
 from exactcap.arithmetic.surds import SqrtTower, Surd, SurdPoint
 from exactcap.discs.boxes import EdgeBoxes, box_arrays, down_up, meeting_pairs, rounded_point
@@ -212,7 +213,7 @@ def build_grown_boundary(
         turn = _cross(
             here[0] - before[0], here[1] - before[1], after[0] - here[0], after[1] - here[1]
         )
-        reflex.append(_sign(turn) < 0)
+        reflex.append(sign(turn) < 0)
     directions, starts, ends = [], [], []
     for k in range(n):
         a, b = points[k], points[(k + 1) % n]
@@ -258,12 +259,6 @@ def _radius(value: object) -> Fraction:
 # -- intersections ---------------------------------------------------------------------------
 def _cross(ax: object, ay: object, bx: object, by: object) -> Surd:
     return ax * by - ay * bx  # type: ignore[operator, no-any-return]
-
-
-def _sign(value: Any) -> int:
-    if isinstance(value, (int, Fraction)):
-        return (value > 0) - (value < 0)
-    return int(value.sign())
 
 
 def _box(piece: GrownPiece, r: Any) -> tuple[float, float, float, float]:
@@ -340,7 +335,7 @@ def _segment_segment(p: GrownPiece, q: GrownPiece) -> tuple[list[SurdPoint], lis
             point = (p.start[0] + t * px, p.start[1] + t * py)
             return [point], [point]
         return [], []
-    if _sign(_cross(gap[0], gap[1], px, py)) != 0:
+    if sign(_cross(gap[0], gap[1], px, py)) != 0:
         return [], []  # parallel lines
     # Collinear: each piece is split where the other one's ends fall inside it.
     return _ends_within(q, p), _ends_within(p, q)
@@ -364,7 +359,7 @@ def _on_arc(arc: GrownPiece, point: SurdPoint) -> bool:
     u = (point[0] - cx, point[1] - cy)
     s = (arc.start[0] - cx, arc.start[1] - cy)
     e = (arc.end[0] - cx, arc.end[1] - cy)
-    return _sign(_cross(s[0], s[1], u[0], u[1])) >= 0 and _sign(_cross(u[0], u[1], e[0], e[1])) >= 0
+    return sign(_cross(s[0], s[1], u[0], u[1])) >= 0 and sign(_cross(u[0], u[1], e[0], e[1])) >= 0
 
 
 def _segment_arc(segment: GrownPiece, arc: GrownPiece, r: Any) -> list[SurdPoint]:
@@ -425,7 +420,7 @@ def _order_key(piece: GrownPiece):  # type: ignore[no-untyped-def]
 
     def around(a: SurdPoint, b: SurdPoint) -> int:
         # Sub-arcs span less than half a turn: b after a iff cross(a - c, b - c) > 0.
-        return -_sign(_cross(a[0] - cx, a[1] - cy, b[0] - cx, b[1] - cy))
+        return -sign(_cross(a[0] - cx, a[1] - cy, b[0] - cx, b[1] - cy))
 
     return around
 
@@ -476,7 +471,7 @@ def _same_point(a: SurdPoint, b: SurdPoint) -> bool:
     certify although the points are far apart (issue 19); the distance does not depend on
     the axes."""
     dx, dy = a[0] - b[0], a[1] - b[1]
-    return _sign(dx * dx + dy * dy) == 0
+    return sign(dx * dx + dy * dy) == 0
 
 
 def _outer_loop(
@@ -566,7 +561,7 @@ def _corners(
         else:
             origin = f"{previous.kind}-{piece.kind}"
             t_in, t_out = previous.tangent_at(piece.start), piece.tangent_at(piece.start)
-            if _sign(_cross(t_in[0], t_in[1], t_out[0], t_out[1])) >= 0:
+            if sign(_cross(t_in[0], t_in[1], t_out[0], t_out[1])) >= 0:
                 raise InvariantError("a junction of the grown boundary that is not a reflex corner")
         corners.append(GrownCorner(k, piece.start, origin))
     return pieces, corners

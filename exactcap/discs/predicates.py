@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from exactcap.arithmetic.ordering import sign
 from exactcap.arithmetic.surds import Surd
 from exactcap.discs.grown import GrownBoundary, GrownCorner
 
@@ -31,12 +32,6 @@ __all__ = [
 
 Coordinate = Surd | Fraction
 Direction = tuple[Coordinate, Coordinate]
-
-
-def sign(value: Coordinate | int) -> int:
-    if isinstance(value, (int, Fraction)):
-        return (value > 0) - (value < 0)
-    return value.sign()
 
 
 def cross(u: Direction, v: Direction) -> Coordinate:
