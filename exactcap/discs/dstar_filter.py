@@ -39,7 +39,6 @@ __all__ = [
     "PointDoubles",
     "least_candidates",
     "possibly_least",
-    "possibly_least_each",
 ]
 
 #: ``(kind, point, origin, u)``: the squared distance from ``point`` to the ray (``"ray"``)
@@ -77,7 +76,7 @@ def least_candidates(
     fingers: list[tuple[tuple[Any, Any], tuple[Any, Any]]],
     doubles: PointDoubles,
 ) -> list[Least]:
-    """For each grasp (its candidates and fingers): :func:`possibly_least_each` and bounds
+    """For each grasp (its candidates and fingers): :func:`possibly_least` and bounds
     ``lower <= D* - |mn| <= upper`` (``-inf``/``inf`` where unknown). O(total)."""
     kept, low, high = _least_each(groups, doubles)
     if not groups:
@@ -105,19 +104,14 @@ def least_candidates(
 
 def possibly_least(candidates: list[Candidate], doubles: PointDoubles) -> list[bool]:
     """For each candidate, whether it may be the least (see the module docstring). O(k)."""
-    return possibly_least_each([candidates], doubles)[0]
-
-
-def possibly_least_each(groups: list[list[Candidate]], doubles: PointDoubles) -> list[list[bool]]:
-    """:func:`possibly_least` for each group, in one pass over all candidates. O(total)."""
-    return _least_each(groups, doubles)[0]
+    return _least_each([candidates], doubles)[0][0]
 
 
 def _least_each(
     groups: list[list[Candidate]], doubles: PointDoubles
 ) -> tuple[list[list[bool]], Any, Any]:
-    """The kept masks, and per group the least lower and least upper bound (``inf`` for an
-    empty group)."""
+    """Per group, in one pass over all candidates: the kept mask, the least lower and the
+    least upper bound (``inf`` for an empty group). O(total)."""
     sizes = [len(group) for group in groups]
     flat = [candidate for group in groups for candidate in group]
     least_low = np.full(len(groups), math.inf)
