@@ -76,28 +76,26 @@ class DiscEquilibrium:
     type: int
     features: tuple[Feature, Feature]
     build: Callable[[], Construction] = field(compare=False, repr=False)
-    _built: list[Construction] = field(default_factory=list, init=False, compare=False, repr=False)
 
+    @functools.cached_property
     def construction(self) -> Construction:
-        """The exact values, built once."""
-        if not self._built:
-            self._built.append(self.build())
-        return self._built[0]
+        """The exact values, built on first access and kept."""
+        return self.build()
 
     @property
     def fingers(self) -> tuple[SurdPoint, SurdPoint] | None:
         """The finger centres (None for type 3)."""
-        return self.construction().fingers
+        return self.construction.fingers
 
     @property
     def family(self) -> tuple[Segment, Segment] | None:
         """Type 3: the overlapping parts of the two offset edges (else None)."""
-        return self.construction().family
+        return self.construction.family
 
     @property
     def distance2(self) -> Surd:
         """The squared distance of the finger centres."""
-        return self.construction().distance2
+        return self.construction.distance2
 
 
 def other_equilibria(
@@ -129,7 +127,7 @@ def other_equilibria(
                 arc, edge = (i, j) if kinds[0] == "arc" else (j, i)
                 pair = _arc_edge(boundary, arc, edge, certain)
             if pair is not None and floats is None:
-                pair.construction()
+                _ = pair.construction  # built now, in its scope
         if pair is not None:
             found.append(pair)
     if floats is not None:
@@ -145,7 +143,7 @@ def other_equilibria(
         with tower.scope("type 5", boundary.piece_key(arc), boundary.corner_key(corner)):
             pair = _arc_corner(boundary, arc, corner, certain)
             if pair is not None and floats is None:
-                pair.construction()
+                _ = pair.construction  # built now, in its scope
         if pair is not None:
             found.append(pair)
     return found

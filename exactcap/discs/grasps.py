@@ -83,45 +83,41 @@ class DiscInterval:
 
     build: Callable[[], IntervalEnds] = field(repr=False)
     width_bounds: tuple[float, float] = (-math.inf, math.inf)
-    _built: list[IntervalEnds] = field(default_factory=list, init=False, repr=False)
 
     @classmethod
     def of(cls, ends: IntervalEnds) -> DiscInterval:
         """An interval whose ends are known."""
-        interval = cls(functools.partial(IntervalEnds, *ends))
-        interval._built.append(ends)
-        return interval
+        return cls(functools.partial(IntervalEnds, *ends))
 
+    @functools.cached_property
     def ends(self) -> IntervalEnds:
-        """The exact ends, built once."""
-        if not self._built:
-            self._built.append(self.build())
-        return self._built[0]
+        """The exact ends, built on first access and kept."""
+        return self.build()
 
     @property
     def lo2(self) -> Surd:
         """``|mn|^2``."""
-        return self.ends().lo2
+        return self.ends.lo2
 
     @property
     def hi2(self) -> Surd:
         """``D*^2``."""
-        return self.ends().hi2
+        return self.ends.hi2
 
     @property
     def lo(self) -> Surd:
         """``|mn|``."""
-        return self.ends().lo
+        return self.ends.lo
 
     @property
     def hi(self) -> Surd:
         """``D*``."""
-        return self.ends().hi
+        return self.ends.hi
 
     @property
     def attained_by(self) -> str:
         """The IV-B candidate attaining ``D*`` (the first least one)."""
-        return self.ends().attained_by
+        return self.ends.attained_by
 
     @property
     def width(self) -> Surd:

@@ -316,17 +316,17 @@ def test_a_prefiltered_analysis_builds_values_only_when_read() -> None:
     polygon = load_polygon(ROOT / "examples" / "fork.json")
     lazy = analyse_disc(polygon, Fraction(1, 10))
     assert lazy.others and any(g.interval is not None for g in lazy.grasps)
-    assert not any(o._built for o in lazy.others)
-    assert not any(g.interval._built for g in lazy.grasps if g.interval is not None)
+    assert not any("construction" in vars(o) for o in lazy.others)
+    assert not any("ends" in vars(g.interval) for g in lazy.grasps if g.interval is not None)
     tower = SqrtTower()
     eager = analyse_grown(
         build_grown_boundary(polygon, Fraction(1, 10), tower, polygon.ring.points,
                              Fraction(1, 10), prefilter=False)
     )  # fmt: skip
-    assert all(o._built for o in eager.others)
+    assert all("construction" in vars(o) for o in eager.others)
     for a, b in zip(lazy.others, eager.others, strict=True):
         assert a == b and str(a.fingers) == str(b.fingers) and str(a.distance2) == str(b.distance2)
-        assert a.construction() is a.construction()  # built once
+        assert a.construction is a.construction  # built once
     for a, b in zip(lazy.grasps, eager.grasps, strict=True):
         assert (a.interval is None) == (b.interval is None)
         if a.interval is not None and b.interval is not None:
