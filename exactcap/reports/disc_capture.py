@@ -84,8 +84,7 @@ def attach_captures(
 
 
 def _short(value: Surd) -> str:
-    text = str(value)
-    return text if len(text) <= _SHORT else "(--json)"
+    return "(--json)" if value.text_longer_than(_SHORT) else str(value)
 
 
 def _grasp_name(analysis: DiscAnalysis, grasp: DiscGrasp) -> str:
