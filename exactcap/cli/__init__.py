@@ -17,6 +17,11 @@ import os
 import sys
 from collections.abc import Sequence
 
+# No command does linear algebra worth threads, and starting OpenBLAS's thread pool costs
+# every command about 60 ms of CPU when numpy loads (benchmarks/bench_cli.py measures the
+# commands). A user's own setting is kept; this must run before numpy is first imported.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 from exactcap._version import __version__
 from exactcap.cli import analyse, batch, certify, check, fuzz, plot, verify
 from exactcap.cli.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, Parser

@@ -74,6 +74,8 @@ class RingTexts:
         self.vertex_texts = [(format_rational(x), format_rational(y)) for x, y in ring.points]
         self.user = ring.user_vertex
         self.user_edge = [chain[0] if len(chain) == 1 else -1 for chain in ring.user_chain]
+        self.user_array = np.array(self.user, dtype=np.int64)
+        self.user_edge_array = np.array(self.user_edge, dtype=np.int64)
         largest = max(max(map(abs, ring.xs)), max(map(abs, ring.ys)))  # noqa: PLW3301
         self.vectorised = scale == 1 and largest < _SMALL
         self.xs = np.array(ring.xs if self.vectorised else [0], dtype=np.int64)

@@ -1,22 +1,22 @@
 """A grasp table laid out as text: indented JSON, compact JSON and the report's cells.
 
-The values come from :mod:`exactcap.reports.table_rows`; here they are filled into fixed
-templates (:class:`JsonLayout`: the indented layout of ``json.dumps(document, indent=2)``
-for grasps in the ``"grasps"`` list, and the compact one of ``separators=(",", ":")``),
-from per-vertex pieces prepared once per ring. Plain vertex pairs of a small-integer
-frame are laid out a whole block at a time. Rows the templates do not cover are written
-by ``fallback(row)`` from their exact grasp. The tests compare every layout with the
-document writer byte for byte. Memory: one block of texts.
+The values come from :mod:`exactcap.reports.table_columns` (a block's columns at once, for
+a small-integer frame) and :mod:`exactcap.reports.table_rows` (one row at a time, the rest);
+here they are filled into the layouts of :mod:`exactcap.reports.json_layouts` (indented
+and compact JSON) or the report's cells, from per-vertex pieces prepared once per ring.
+Rows neither covers are written by ``fallback(row)`` from their exact grasp. The tests
+compare every layout with the document writer byte for byte. Memory: one block of texts.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
 
 import numpy as np
 
+from exactcap.reports.json_layouts import COMPACT, INDENTED, JsonLayout
+from exactcap.reports.table_columns import computed_rows
 from exactcap.reports.table_rows import (
     BLOCK_ROWS,
     KIND_NAMES,
@@ -44,52 +44,6 @@ def _immobilizing(kind_type: int, kind: int) -> bool:
 def _float_text(value: float) -> str:
     """A float as ``json.dumps`` writes it; ``null`` where exactcap's JSON has no float."""
     return repr(value) if math.isfinite(value) else "null"
-
-
-@dataclass(frozen=True, slots=True)
-class JsonLayout:
-    """The templates of one JSON layout of a grasp (``%`` placeholders, in order)."""
-
-    vertex: str  # a vertex feature: its user index
-    edge: str  # an edge feature: its user index
-    point: str  # an exact point: x, y
-    head: str  # type, kind, immobilizing, up to the first feature
-    pair: str  # head, two features, two points, distance_squared, distance: a whole grasp
-    interval: str  # lo2, hi2, lo, hi, width, endpoint, where, nearest (closes the grasp)
-    ray: str  # from, through
-    line: str  # edge
-    close: str  # a grasp without interval
-
-
-INDENTED = JsonLayout(
-    vertex='        {\n          "vertex": %d\n        }',
-    edge='        {\n          "edge": %d\n        }',
-    point='        [\n          "%s",\n          "%s"\n        ]',
-    head='    {\n      "type": %d,\n      "kind": "%s",\n      "immobilizing": %s,\n'
-    '      "features": [\n',
-    pair='%s%s,\n%s\n      ],\n      "fingers": [\n%s,\n%s\n      ],\n'
-    '      "distance_squared": "%s",\n      "distance": %s',
-    interval=',\n      "interval": {\n        "lo_squared": "%s",\n        "hi_squared": "%s",\n'
-    '        "lo": %s,\n        "hi": %s,\n        "width": %s,\n        "attained": {\n'
-    '          "endpoint": {\n            "vertex": %d\n          },\n%s'
-    '          "nearest": "%s"\n        }\n      }\n    }',
-    ray='          "ray": {\n            "from": {\n              "vertex": %d\n            },\n'
-    '            "through": {\n              "vertex": %d\n            }\n          },\n',
-    line='          "line": {\n            "edge": %d\n          },\n',
-    close="\n    }",
-)
-COMPACT = JsonLayout(
-    vertex='{"vertex":%d}',
-    edge='{"edge":%d}',
-    point='["%s","%s"]',
-    head='{"type":%d,"kind":"%s","immobilizing":%s,"features":[',
-    pair='%s%s,%s],"fingers":[%s,%s],"distance_squared":"%s","distance":%s',
-    interval=',"interval":{"lo_squared":"%s","hi_squared":"%s","lo":%s,"hi":%s,"width":%s,'
-    '"attained":{"endpoint":{"vertex":%d},%s"nearest":"%s"}}}',
-    ray='"ray":{"from":{"vertex":%d},"through":{"vertex":%d}},',
-    line='"line":{"edge":%d},',
-    close="}",
-)
 
 
 class JsonPieces:
@@ -123,7 +77,8 @@ def json_texts(
     stop = len(table) if stop is None else min(stop, len(table))
     for block in range(0, stop, BLOCK_ROWS):
         end = min(stop, block + BLOCK_ROWS)
-        texts: list[str | None] = [None] * (end - block)
+        texts = np.empty(end - block, dtype=object)
+        filled = np.zeros(end - block, dtype=bool)
         pairs = vertex_pairs(rows, block, end)
         if pairs is not None:
             plain, firsts, seconds, squares, distances = pairs
@@ -132,8 +87,9 @@ def json_texts(
                 table.kind[block:end][plain].tolist(),
                 strict=True,
             )
-            laid_out = [
-                layout.pair % values + layout.close
+            pair, close = layout.pair, layout.close
+            texts[plain] = [
+                pair(*values) + close
                 for values in zip(
                     [pieces.head[key] for key in keys],
                     pieces.vertex_array[firsts].tolist(),
@@ -145,12 +101,15 @@ def json_texts(
                     strict=True,
                 )
             ]
-            for position, text in zip(plain.tolist(), laid_out, strict=True):
-                texts[position] = text
-        missing = [position for position, text in enumerate(texts) if text is None]
+            filled[plain] = True
+        positions, computed = computed_rows(rows, block, end)
+        if positions:
+            texts[positions] = _json_decided(computed, pieces)
+            filled[positions] = True
+        missing = np.flatnonzero(~filled).tolist()
         for position, row in zip(missing, rows.rows_at(block, missing), strict=True):
             texts[position] = fallback(row) if isinstance(row, int) else _json_row(row, pieces)
-        yield texts  # type: ignore[misc]
+        yield texts.tolist()
 
 
 def _json_row(row: Row, pieces: JsonPieces) -> str:
@@ -164,21 +123,46 @@ def _json_row(row: Row, pieces: JsonPieces) -> str:
         features = (pieces.vertex[first], pieces.edge[second])
         fingers = (pieces.point[first], layout.point % foot)
     distance_text = _float_text(distance)
-    text = layout.pair % (
-        pieces.head[kind_type, kind],
-        *features,
-        *fingers,
-        distance_squared,
-        distance_text,
+    text = layout.pair(
+        pieces.head[kind_type, kind], *features, *fingers, distance_squared, distance_text
     )
     if interval is None:
         return text + layout.close
     hi2, hi, width, endpoint, attained, nearest = interval
-    where = layout.ray % attained if len(attained) == 2 else layout.line % attained
-    return text + layout.interval % (
+    where = layout.ray(*attained) if len(attained) == 2 else layout.line(*attained)
+    return text + layout.interval(
         distance_squared, hi2, distance_text, _float_text(hi), _float_text(width), endpoint,
         where, nearest,
     )  # fmt: skip
+
+
+def _json_decided(rows: list[Row], pieces: JsonPieces) -> list[str]:
+    """:func:`_json_row` of many rows whose floats are all finite (a block's computed rows:
+    :func:`~exactcap.reports.table_columns.computed_rows`), inlined for speed."""
+    layout = pieces.layout
+    vertex, edge, point, head = pieces.vertex, pieces.edge, pieces.point, pieces.head
+    pair, interval_template, close = layout.pair, layout.interval, layout.close
+    ray, line, point_template = layout.ray, layout.line, layout.point
+    texts = []
+    for shape, kind_type, kind, first, second, foot, squared, distance, interval in rows:
+        lo = repr(distance)
+        text = pair(
+            head[kind_type, kind],
+            vertex[first],
+            vertex[second] if shape == 0 else edge[second],
+            point[first],
+            point[second] if shape == 0 else point_template % foot,
+            squared,
+            lo,
+        )
+        if interval is None:
+            texts.append(text + close)
+            continue
+        hi2, hi, width, endpoint, attained, nearest = interval
+        where = ray(*attained) if len(attained) == 2 else line(*attained)
+        ends = (squared, hi2, lo, repr(hi), repr(width))
+        texts.append(text + interval_template(*ends, endpoint, where, nearest))
+    return texts
 
 
 # -- text (the cells of the report's tables) -----------------------------------------------
@@ -240,8 +224,9 @@ def text_blocks(
             ]
             for position, row_cells in zip(plain.tolist(), laid_out, strict=True):
                 cells[position] = row_cells
-        missing = [position for position, known in enumerate(cells) if known is None]
-        computed = dict(zip(missing, rows.rows_at(block, missing), strict=True))
+        computed: dict[int, Row | int] = dict(zip(*computed_rows(rows, block, end), strict=True))
+        missing = [p for p, known in enumerate(cells) if known is None and p not in computed]
+        computed.update(zip(missing, rows.rows_at(block, missing), strict=True))
         for position, known in enumerate(cells):
             if known is not None:
                 yield False, known

@@ -1,0 +1,120 @@
+"""The two JSON layouts of a grasp that the table writer fills: indented and compact.
+
+:data:`INDENTED` is the layout of ``json.dumps(document, indent=2)`` for a grasp in the
+``"grasps"`` list, :data:`COMPACT` that of ``separators=(",", ":")``. The per-ring pieces
+(``vertex``, ``edge``, ``point``, ``head``) are ``%`` templates, filled once per ring vertex;
+the per-row parts are functions built on f-strings, which CPython lays out two to three
+times faster than ``%`` (a measured 0.43 us against 1.05 us for a grasp's first part), for
+the millions of rows of a large analysis. The tests compare both layouts with ``json.dumps``
+of the grasp documents byte for byte.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+__all__ = ["COMPACT", "INDENTED", "JsonLayout"]
+
+
+@dataclass(frozen=True, slots=True)
+class JsonLayout:
+    """One JSON layout of a grasp: per-ring ``%`` templates and per-row functions."""
+
+    vertex: str  # a vertex feature: %d its user index
+    edge: str  # an edge feature: %d its user index
+    point: str  # an exact point: %s x, %s y
+    head: str  # %d type, %s kind, %s immobilizing, up to the first feature
+    #: (head, first feature, second feature, first finger, second finger, distance_squared,
+    #: distance): a grasp up to its distance
+    pair: Callable[[str, str, str, str, str, str, str], str]
+    #: (lo2, hi2, lo, hi, width, endpoint, where, nearest): the interval, closing the grasp
+    interval: Callable[[str, str, str, str, str, int, str, str], str]
+    ray: Callable[[int, int], str]  # where D* is attained: (from, through)
+    line: Callable[[int], str]  # where D* is attained: (edge)
+    close: str  # closes a grasp without interval
+
+
+def _indented_pair(
+    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
+) -> str:
+    return (
+        f'{head}{first},\n{second}\n      ],\n      "fingers": [\n{p},\n{q}\n      ],\n'
+        f'      "distance_squared": "{squared}",\n      "distance": {distance}'
+    )
+
+
+def _indented_interval(
+    lo2: str, hi2: str, lo: str, hi: str, width: str, endpoint: int, where: str, nearest: str
+) -> str:
+    return (
+        f',\n      "interval": {{\n        "lo_squared": "{lo2}",\n'
+        f'        "hi_squared": "{hi2}",\n        "lo": {lo},\n        "hi": {hi},\n'
+        f'        "width": {width},\n        "attained": {{\n          "endpoint": {{\n'
+        f'            "vertex": {endpoint}\n          }},\n{where}'
+        f'          "nearest": "{nearest}"\n        }}\n      }}\n    }}'
+    )
+
+
+def _indented_ray(start: int, through: int) -> str:
+    return (
+        f'          "ray": {{\n            "from": {{\n              "vertex": {start}\n'
+        f'            }},\n            "through": {{\n              "vertex": {through}\n'
+        "            }\n          },\n"
+    )
+
+
+def _indented_line(edge: int) -> str:
+    return f'          "line": {{\n            "edge": {edge}\n          }},\n'
+
+
+def _compact_pair(
+    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
+) -> str:
+    return (
+        f'{head}{first},{second}],"fingers":[{p},{q}],"distance_squared":"{squared}",'
+        f'"distance":{distance}'
+    )
+
+
+def _compact_interval(
+    lo2: str, hi2: str, lo: str, hi: str, width: str, endpoint: int, where: str, nearest: str
+) -> str:
+    return (
+        f',"interval":{{"lo_squared":"{lo2}","hi_squared":"{hi2}","lo":{lo},"hi":{hi},'
+        f'"width":{width},"attained":{{"endpoint":{{"vertex":{endpoint}}},{where}'
+        f'"nearest":"{nearest}"}}}}}}'
+    )
+
+
+def _compact_ray(start: int, through: int) -> str:
+    return f'"ray":{{"from":{{"vertex":{start}}},"through":{{"vertex":{through}}}}},'
+
+
+def _compact_line(edge: int) -> str:
+    return f'"line":{{"edge":{edge}}},'
+
+
+INDENTED = JsonLayout(
+    vertex='        {\n          "vertex": %d\n        }',
+    edge='        {\n          "edge": %d\n        }',
+    point='        [\n          "%s",\n          "%s"\n        ]',
+    head='    {\n      "type": %d,\n      "kind": "%s",\n      "immobilizing": %s,\n'
+    '      "features": [\n',
+    pair=_indented_pair,
+    interval=_indented_interval,
+    ray=_indented_ray,
+    line=_indented_line,
+    close="\n    }",
+)
+COMPACT = JsonLayout(
+    vertex='{"vertex":%d}',
+    edge='{"edge":%d}',
+    point='["%s","%s"]',
+    head='{"type":%d,"kind":"%s","immobilizing":%s,"features":[',
+    pair=_compact_pair,
+    interval=_compact_interval,
+    ray=_compact_ray,
+    line=_compact_line,
+    close="}",
+)
