@@ -14,12 +14,16 @@ analyse variants and ``check``, ``analyse_disc`` for ``--radius``, ``analyse`` p
 being a command: reading, writing, start-up), ``cli/analyse`` (against the plain API
 analysis, the yardstick of the performance issue) and the peak memory. At n = 10^4 only
 types 1 and 2 are searched (``--types 1,2``). Times are the best of ``--repeat`` runs
-(one at n >= 2000); on a shared machine compare rows of one run, not runs.
+(one at n >= 2000); on a shared machine compare rows of one run, not runs. The package's
+bytecode is compiled first (``compileall``), as ``pip install`` leaves an installed package,
+so that no command counts compiling exactcap's sources (with ``PYTHONDONTWRITEBYTECODE``
+set, an uncompiled source tree would be compiled again by every process: ~0.1 s).
 """
 
 from __future__ import annotations
 
 import argparse
+import compileall
 import json
 import math
 import os
@@ -136,6 +140,9 @@ def main() -> None:
     limits = {"disc": arguments.disc_up_to, "global": arguments.global_up_to}
     limits["check"] = arguments.check_up_to
     jobs = [job for job in JOBS if arguments.only is None or job.name in arguments.only]
+    import exactcap
+
+    compileall.compile_dir(Path(exactcap.__file__).parent, quiet=1)
     print(
         f"# {time.strftime('%Y-%m-%d')}, Python {platform.python_version()}, "
         f"{platform.machine()}, {os.cpu_count()} cores; CPU seconds, peak MiB"

@@ -73,20 +73,25 @@ class TextTable:
             widths[index] = max(widths[index], len(cell))
         self.rows.append(self._SEPARATOR.join(cells))
 
+    def extend(self, rows: Sequence[Sequence[str]]) -> None:
+        """:meth:`add` of many rows, a column at a time. O(cells)."""
+        if not rows:
+            return
+        widths = self.widths
+        for index, column in enumerate(zip(*rows, strict=True)):
+            widths[index] = max(widths[index], max(map(len, column)))  # noqa: PLW3301
+        self.rows += map(self._SEPARATOR.join, rows)
+
     def __len__(self) -> int:
         """The number of rows, the header not counted."""
         return len(self.rows) - 1
 
     def lines(self) -> Iterator[str]:
-        widths = self.widths
+        """Each row, its cells left-aligned in their columns, trailing spaces removed."""
+        template = "  " + "  ".join(f"{{:<{width}}}" for width in self.widths)
+        separator = self._SEPARATOR
         for row in self.rows:
-            cells = row.split(self._SEPARATOR)
-            yield (
-                "  "
-                + "  ".join(
-                    cell.ljust(width) for cell, width in zip(cells, widths, strict=True)
-                ).rstrip()
-            )
+            yield template.format(*row.split(separator)).rstrip()
 
 
 def text_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:

@@ -141,9 +141,16 @@ def write_report(
     others = TextTable(["type", "kind", "immobilizing", "features", "fingers / family", "d", "d^2"])
     total = len(analysis.table) if limit is None else min(limit, len(analysis.table))
     with task("laying out the report (grasps)", total) as advance:
+        rows: tuple[list[list[str]], list[list[str]]] = ([], [])
         for is_ranked, cells in _text_cells(analysis, limit):
-            (ranked if is_ranked else others).add(cells)
-            advance(1)
+            rows[is_ranked].append(cells)
+            if len(rows[is_ranked]) == 4096:
+                (ranked if is_ranked else others).extend(rows[is_ranked])
+                advance(4096)
+                rows[is_ranked].clear()
+        for is_ranked in (False, True):
+            (ranked if is_ranked else others).extend(rows[is_ranked])
+            advance(len(rows[is_ranked]))
     if len(ranked):
         lines.append("Immobilizing squeezing grasps, widest capturing interval first:")
         write("\n".join(lines) + "\n")
