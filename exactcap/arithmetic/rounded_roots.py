@@ -25,19 +25,42 @@ in 64 bits). With the margin ``E = 8e S`` (``S = y`` for one root), the rounded 
 gives ``v >= y - 5e S > m- + e S (8 - 8e - 1 - 8e - 5) > m-``, and the same above. A value
 within ``E`` of a midpoint (about 2 in 1000), or not finite, stays undecided.
 
-Where ``longdouble`` has fewer than 64 significant bits nothing is decided: every entry
+Where ``longdouble`` has fewer than 64 significant bits, or its arithmetic is found at
+import not to carry them (:func:`_extended_arithmetic`), nothing is decided: every entry
 takes the exact path. Complexity: a constant number of numpy operations per array.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numpy.typing import NDArray
 
 __all__ = ["EXTENDED", "quotient_roots", "refined_differences", "rounded", "rounded_differences"]
 
+
+def _extended_arithmetic() -> bool:
+    """Whether ``longdouble`` arithmetic really carries a 64-bit significand: ``finfo`` says
+    what the type is meant to be, and an emulator (valgrind, for one) may compute x87
+    operations in doubles; so addition, division and ``sqrt`` are probed at import."""
+    if np.finfo(np.longdouble).nmant < 63:
+        return False
+    one, two = np.longdouble(1), np.longdouble(2)
+    step = one + two**-31  # its square 1 + 2**-30 + 2**-62 needs 63 fraction bits
+    third, root = one / 3, np.sqrt(two)
+    return bool(
+        (one + two**-63) - one == two**-63
+        and (step * step - one) - two**-30 == two**-62
+        and third != np.longdouble(1 / 3)  # the double nearest 1/3 is 2**-54/3 away
+        and abs(third * 3 - one) <= two**-63
+        and root != np.longdouble(math.sqrt(2))
+        and abs(root * root - two) <= two**-61
+    )
+
+
 #: Whether numpy's ``longdouble`` has the 64-bit significand the bounds above assume.
-EXTENDED = bool(np.finfo(np.longdouble).nmant >= 63)
+EXTENDED = _extended_arithmetic()
 
 _E = np.longdouble(2.0) ** -64 if EXTENDED else np.longdouble(0)
 _MARGIN = 8 * _E

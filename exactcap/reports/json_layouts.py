@@ -28,6 +28,8 @@ class JsonLayout:
     #: (head, first feature, second feature, first finger, second finger, distance_squared,
     #: distance): a grasp up to its distance
     pair: Callable[[str, str, str, str, str, str, str], str]
+    #: the same arguments: a whole grasp without interval (``pair`` and ``close``)
+    whole_pair: Callable[[str, str, str, str, str, str, str], str]
     #: (lo2, hi2, lo, hi, width, endpoint, where, nearest): the interval, closing the grasp
     interval: Callable[[str, str, str, str, str, int, str, str], str]
     ray: Callable[[int, int], str]  # where D* is attained: (from, through)
@@ -41,6 +43,15 @@ def _indented_pair(
     return (
         f'{head}{first},\n{second}\n      ],\n      "fingers": [\n{p},\n{q}\n      ],\n'
         f'      "distance_squared": "{squared}",\n      "distance": {distance}'
+    )
+
+
+def _indented_whole_pair(
+    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
+) -> str:
+    return (
+        f'{head}{first},\n{second}\n      ],\n      "fingers": [\n{p},\n{q}\n      ],\n'
+        f'      "distance_squared": "{squared}",\n      "distance": {distance}\n    }}'
     )
 
 
@@ -77,6 +88,15 @@ def _compact_pair(
     )
 
 
+def _compact_whole_pair(
+    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
+) -> str:
+    return (
+        f'{head}{first},{second}],"fingers":[{p},{q}],"distance_squared":"{squared}",'
+        f'"distance":{distance}}}'
+    )
+
+
 def _compact_interval(
     lo2: str, hi2: str, lo: str, hi: str, width: str, endpoint: int, where: str, nearest: str
 ) -> str:
@@ -102,6 +122,7 @@ INDENTED = JsonLayout(
     head='    {\n      "type": %d,\n      "kind": "%s",\n      "immobilizing": %s,\n'
     '      "features": [\n',
     pair=_indented_pair,
+    whole_pair=_indented_whole_pair,
     interval=_indented_interval,
     ray=_indented_ray,
     line=_indented_line,
@@ -113,6 +134,7 @@ COMPACT = JsonLayout(
     point='["%s","%s"]',
     head='{"type":%d,"kind":"%s","immobilizing":%s,"features":[',
     pair=_compact_pair,
+    whole_pair=_compact_whole_pair,
     interval=_compact_interval,
     ray=_compact_ray,
     line=_compact_line,

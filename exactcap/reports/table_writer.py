@@ -66,6 +66,10 @@ class JsonPieces:
             for kind_type in range(1, 7)
             for kind in (0, 1)
         }
+        #: ``head[t, k]`` at ``2 t + k``, for whole columns of types and kinds
+        self.head_array = np.array(
+            [self.head.get((code // 2, code % 2), "") for code in range(14)], dtype=object
+        )
 
 
 def json_texts(
@@ -82,25 +86,19 @@ def json_texts(
         pairs = vertex_pairs(rows, block, end)
         if pairs is not None:
             plain, firsts, seconds, squares, distances = pairs
-            keys = zip(
-                table.type[block:end][plain].tolist(),
-                table.kind[block:end][plain].tolist(),
-                strict=True,
-            )
-            pair, close = layout.pair, layout.close
-            texts[plain] = [
-                pair(*values) + close
-                for values in zip(
-                    [pieces.head[key] for key in keys],
+            codes = 2 * table.type[block:end][plain] + table.kind[block:end][plain]
+            texts[plain] = list(
+                map(
+                    layout.whole_pair,
+                    pieces.head_array[codes].tolist(),
                     pieces.vertex_array[firsts].tolist(),
                     pieces.vertex_array[seconds].tolist(),
                     pieces.point_array[firsts].tolist(),
                     pieces.point_array[seconds].tolist(),
                     map(str, squares.tolist()),
                     map(repr, distances.tolist()),
-                    strict=True,
                 )
-            ]
+            )
             filled[plain] = True
         positions, computed = computed_rows(rows, block, end)
         if positions:

@@ -3,6 +3,8 @@ against the one-value integer path, which is checked against mpmath in test_radi
 
 from __future__ import annotations
 
+import platform
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -113,3 +115,10 @@ def test_without_extended_precision_nothing_is_decided(monkeypatch: pytest.Monke
     monkeypatch.setattr(rounded_roots, "EXTENDED", False)
     _, decided = rounded(ints([3, 4]), ints([2, 1]))
     assert not decided.any()
+
+
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"), reason="x87 platforms only")
+def test_x86_64_arithmetic_passes_the_extended_precision_probe() -> None:
+    """On x86-64 numpy's longdouble is the x87 80-bit format: the probe must find it (else
+    the columnar writer would silently take the slow path everywhere)."""
+    assert rounded_roots._extended_arithmetic()
