@@ -21,12 +21,17 @@ A row any of these leaves undecided (a rounding within the test's margin, an edg
 merged chain, an interval the engine computed exactly) is left to the one-row path, which
 gives the same values; the tests compare both on every example and on random polygons.
 
+The values come in :class:`ColumnGroup` s (rows of one shape, with or without interval),
+so that a writer can lay out a whole column with ``map`` (:mod:`~exactcap.reports.
+table_writer`); :func:`computed_rows` gives the same values as one-row tuples.
+
 Complexity: O(1) numpy operations per block plus O(1) Python work per row to lay out texts.
 """
 
 from __future__ import annotations
 
-from itertools import compress, repeat
+from dataclasses import dataclass
+from itertools import repeat
 from typing import Any
 
 import numpy as np
@@ -42,7 +47,7 @@ from exactcap.grasps.intervals import candidate_plan
 from exactcap.grasps.table import SHAPES
 from exactcap.reports.table_rows import Row, TableRows
 
-__all__ = ["computed_rows"]
+__all__ = ["ColumnGroup", "IntervalColumns", "computed_groups", "computed_rows"]
 
 _E = np.longdouble(2.0) ** -64
 
@@ -77,7 +82,9 @@ def _foot_texts(
     ]
 
 
-def _entries(size: int, shape: int, m: np.ndarray, other: np.ndarray, witness: np.ndarray):  # type: ignore[no-untyped-def]
+def _entries(
+    size: int, shape: int, m: np.ndarray, other: np.ndarray, witness: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(endpoint, apex, through, line)`` of each row's witness candidate (IV-B's plan)."""
     plan = candidate_plan(size, SHAPES[shape], m, other)
     stacked = np.stack([np.stack(np.broadcast_arrays(*entry)) for entry in plan])
@@ -85,105 +92,184 @@ def _entries(size: int, shape: int, m: np.ndarray, other: np.ndarray, witness: n
     return picked[:, 0], picked[:, 1], picked[:, 2], picked[:, 3]
 
 
+@dataclass(frozen=True, slots=True)
+class IntervalColumns:
+    """The intervals of a :class:`ColumnGroup`'s rows (paper IV-B, from their witnesses):
+    ``D*^2`` texts, correctly rounded ``D*`` and widths, the endpoint (user vertex), where
+    ``D*`` is attained (``ray_from >= 0``: the ray from ``ray_from`` through
+    ``ray_through``; else the line of user edge ``line``), and the nearest point's name."""
+
+    hi2: list[str]
+    hi: np.ndarray
+    width: np.ndarray
+    endpoint: np.ndarray
+    ray_from: np.ndarray
+    ray_through: np.ndarray
+    line: np.ndarray
+    at_apex: np.ndarray
+
+    def attained(self) -> list[tuple[int, ...]]:
+        """``(from, through)`` of a ray or ``(edge,)`` of a line, per row."""
+        return [
+            (start, through) if start >= 0 else (edge,)
+            for start, through, edge in zip(
+                self.ray_from.tolist(), self.ray_through.tolist(), self.line.tolist(), strict=True
+            )
+        ]
+
+    def nearest(self) -> list[str]:
+        return ["apex" if apex else "perpendicular" for apex in self.at_apex.tolist()]
+
+
+@dataclass(frozen=True, slots=True)
+class ColumnGroup:
+    """Decided rows of one shape (0: two vertices, 1: vertex ``first``, edge ``second``;
+    ring indices), by column: positions in the block, types, kinds, exact texts of the
+    squared distance (and of the foot on the edge, shape 1), the correctly rounded distance,
+    and the intervals (None: no row of the group has one)."""
+
+    shape: int
+    positions: np.ndarray
+    types: np.ndarray
+    kinds: np.ndarray
+    firsts: np.ndarray
+    seconds: np.ndarray
+    squared: list[str]
+    distances: np.ndarray
+    feet: list[tuple[str, str]] | None
+    intervals: IntervalColumns | None
+
+    def rows(self) -> list[Row]:
+        """The group's rows as :data:`~exactcap.reports.table_rows.Row` tuples."""
+        count = len(self.positions)
+        intervals: Any = repeat(None, count)
+        if self.intervals is not None:
+            columns = self.intervals
+            intervals = zip(
+                columns.hi2, columns.hi.tolist(), columns.width.tolist(),
+                columns.endpoint.tolist(), columns.attained(), columns.nearest(), strict=True,
+            )  # fmt: skip
+        feet = repeat(None, count) if self.feet is None else self.feet
+        return list(
+            zip(
+                repeat(self.shape, count), self.types.tolist(), self.kinds.tolist(),
+                self.firsts.tolist(), self.seconds.tolist(), feet, self.squared,
+                self.distances.tolist(), intervals, strict=True,
+            )
+        )  # fmt: skip
+
+
 def computed_rows(rows: TableRows, block: int, end: int) -> tuple[list[int], list[Row]]:
-    """Positions (in the block, ascending) and values of the rows of ``block..end`` computed
-    here: rows with an interval and vertex-edge rows whose values are all decided (see the
-    module);
-    empty unless the frame is small and extended precision is available."""
+    """Positions (in the block) and values of the rows :func:`computed_groups` decides."""
+    positions: list[int] = []
+    values: list[Row] = []
+    for group in computed_groups(rows, block, end):
+        positions += group.positions.tolist()
+        values += group.rows()
+    return positions, values
+
+
+def computed_groups(rows: TableRows, block: int, end: int) -> list[ColumnGroup]:
+    """The rows of ``block..end`` with an interval and the vertex-edge rows, by group, less
+    the rows any value of which is undecided (see the module); none unless the frame is
+    small and extended precision is available."""
     table = rows.table
     if not (rows.vectorised and EXTENDED):
-        return [], []
+        return []
     shape = table.shape[block:end]
     witness = table.witness[block:end]
     chosen = np.flatnonzero(((shape == 0) & (witness >= 0)) | (shape == 1))
     if table.exact:
         chosen = np.array([p for p in chosen.tolist() if block + p not in table.exact], int)
-    positions: list[int] = []
-    values: list[Row] = []
-    for code in (0, 1):
-        part = chosen[shape[chosen] == code]
+    groups = []
+    for code, with_interval in ((0, True), (1, False), (1, True)):
+        part = chosen[(shape[chosen] == code) & ((witness[chosen] >= 0) == with_interval)]
         if len(part):
-            found = _shape_rows(rows, code, block + part)
-            positions += part[found[0]].tolist()
-            values += found[1]
-    order = sorted(range(len(positions)), key=positions.__getitem__)
-    return [positions[k] for k in order], [values[k] for k in order]
+            group = _group(rows, code, block, part, with_interval)
+            if len(group.positions):
+                groups.append(group)
+    return groups
 
 
-def _shape_rows(rows: TableRows, code: int, index: np.ndarray) -> tuple[np.ndarray, list[Row]]:
-    """The decided rows among ``index`` (all of shape ``code``), as positions into it."""
+def _group(
+    rows: TableRows, code: int, block: int, part: np.ndarray, with_interval: bool
+) -> ColumnGroup:
+    """The decided rows among positions ``part`` of the block (all of shape ``code``)."""
     table, texts = rows.table, rows.texts
     xs, ys, size = texts.xs, texts.ys, len(texts.xs)
+    index = block + part
     m, other = table.first[index], table.second[index]
-    witness = table.witness[index]
-    user_edge = texts.user_edge_array
     if code == 0:
         dx, dy = xs[other] - xs[m], ys[other] - ys[m]
         low_c = low_l = dx * dx + dy * dy
         distance = np.sqrt(low_c.astype(np.float64))  # an exact double's square root
         ok = np.ones(len(index), dtype=bool)
-        low_texts = list(map(str, low_c.tolist()))
-        feet: list[Any] = [None] * len(index)
     else:
         ax, ay = xs[other], ys[other]
         ex, ey = xs[(other + 1) % size] - ax, ys[(other + 1) % size] - ay
         wx, wy = xs[m] - ax, ys[m] - ay
         low_c, low_l = np.abs(ex * wy - ey * wx), ex * ex + ey * ey
         distance, ok = rounded(low_c, low_l)
-        ok &= user_edge[other] >= 0
-        low_texts = _square_texts(low_c, low_l)
-        along = wx * ex + wy * ey
+        ok &= texts.user_edge_array[other] >= 0
+    intervals = None
+    if with_interval:
+        values, decided = _intervals(rows, code, index, low_c, low_l)
+        ok &= decided
+        intervals = _kept(values, ok)
+    kept = np.flatnonzero(ok)
+    low_c, low_l, m, other = low_c[kept], low_l[kept], m[kept], other[kept]
+    feet = None
+    if code == 0:
+        squared = list(map(str, low_c.tolist()))
+    else:
+        squared = _square_texts(low_c, low_l)
+        ax, ay = xs[other], ys[other]
+        ex, ey = xs[(other + 1) % size] - ax, ys[(other + 1) % size] - ay
+        along = (xs[m] - ax) * ex + (ys[m] - ay) * ey
         feet = list(
             zip(_foot_texts(ax, ex, along, low_l), _foot_texts(ay, ey, along, low_l), strict=True)
         )
-    intervals: list[Any] = [None] * len(index)
-    with_interval = np.flatnonzero(witness >= 0)
-    if len(with_interval):
-        found, decided = _intervals(rows, code, index[with_interval], low_c, low_l, with_interval)
-        ok[with_interval] &= decided
-        for position, interval in zip(with_interval.tolist(), found, strict=True):
-            intervals[position] = interval
-    kinds, types = table.kind[index].tolist(), table.type[index].tolist()
-    firsts, seconds = m.tolist(), other.tolist()
-    distances = distance.tolist()
-    values = zip(repeat(code), types, kinds, firsts, seconds, feet, low_texts, distances, intervals)
-    return np.flatnonzero(ok), list(compress(values, ok.tolist()))
+    return ColumnGroup(
+        code, part[kept], table.type[index[kept]], table.kind[index[kept]], m, other, squared,
+        distance[kept], feet, intervals,
+    )  # fmt: skip
+
+
+def _kept(values: dict[str, Any], ok: np.ndarray) -> IntervalColumns:
+    """The interval columns of the rows where ``ok``; ``D*^2`` texts only for those."""
+    kept = np.flatnonzero(ok)
+    picked = {name: column[kept] for name, column in values.items()}
+    high_c, high_l = picked.pop("high_c"), picked.pop("high_l")
+    # at an apex c = L = |w|^2, and the text of c^2 / L is that of L
+    return IntervalColumns(hi2=_square_texts(high_c, high_l), **picked)
 
 
 def _intervals(
-    rows: TableRows,
-    code: int,
-    index: np.ndarray,
-    low_c: np.ndarray,
-    low_l: np.ndarray,
-    within: np.ndarray,
-) -> tuple[list[tuple[Any, ...]], np.ndarray]:
-    """``(hi2, hi, width, endpoint, attained, nearest)`` per row of ``index`` from its
-    witness, and whether all its floats and Lemma 1 are decided. ``low_c[within]``,
-    ``low_l[within]`` give ``|mn| = c / sqrt(L)``."""
+    rows: TableRows, code: int, index: np.ndarray, low_c: np.ndarray, low_l: np.ndarray
+) -> tuple[dict[str, Any], np.ndarray]:
+    """The interval columns of rows ``index`` from their witnesses (``|mn| = low_c /
+    sqrt(low_l)``), and whether every float and Lemma 1 of a row are decided."""
     table, texts = rows.table, rows.texts
     xs, ys, size = texts.xs, texts.ys, len(texts.xs)
     m, other = table.first[index], table.second[index]
     endpoint, apex, through, line = _entries(size, code, m, other, table.witness[index])
     on_ray = apex >= 0
-    apex_, through_, line_ = np.where(on_ray, apex, 0), np.where(on_ray, through, 0), line
+    apex_, through_ = np.where(on_ray, apex, 0), np.where(on_ray, through, 0)
     wx, wy = xs[endpoint] - xs[apex_], ys[endpoint] - ys[apex_]
     ux, uy = xs[through_] - xs[apex_], ys[through_] - ys[apex_]
     at_apex = on_ray & (wx * ux + wy * uy <= 0)
-    start = np.where(on_ray, 0, line_)
+    start = np.where(on_ray, 0, line)
     ax, ay = xs[start], ys[start]
     ex, ey = xs[(start + 1) % size] - ax, ys[(start + 1) % size] - ay
     line_cross = ex * (ys[endpoint] - ay) - ey * (xs[endpoint] - ax)
     apex_square = wx * wx + wy * wy
     high_c = np.where(at_apex, apex_square, np.abs(np.where(on_ray, ux * wy - uy * wx, line_cross)))
     high_l = np.where(at_apex, apex_square, np.where(on_ray, ux * ux + uy * uy, ex * ex + ey * ey))
-    high_roots = quotient_roots(high_c, high_l)
-    low_roots = quotient_roots(low_c[within], low_l[within])
+    high_roots, low_roots = quotient_roots(high_c, high_l), quotient_roots(low_c, low_l)
     hi, hi_ok = rounded(high_c, high_l)
     width, width_ok = rounded_differences(high_roots, low_roots)
     close = np.flatnonzero(~width_ok)
     if len(close):
-        low_c, low_l = low_c[within], low_l[within]
         width[close], width_ok[close] = refined_differences(
             high_c[close], high_l[close], low_c[close], low_l[close],
             high_roots[close], low_roots[close],
@@ -191,14 +277,18 @@ def _intervals(
     # Lemma 1 (D* > |mn|), proved from the approximations (each within 3e relatively):
     # rounded, the comparison below still gives y_h (1 - 7e) > y_l (1 + 7e).
     separated = high_roots * (1 - 8 * _E) > low_roots * (1 + 8 * _E)
-    user_edge = texts.user_edge_array[np.where(on_ray, 0, line_)]
-    decided = hi_ok & width_ok & separated & (on_ray | (user_edge >= 0)) & (high_c > 0)
-    hi_texts = _square_texts(high_c, high_l)  # c = L = |w|^2 at an apex: the text of L
+    line_edge = np.where(on_ray, -1, texts.user_edge_array[start])
+    decided = hi_ok & width_ok & separated & (on_ray | (line_edge >= 0)) & (high_c > 0)
     user = texts.user_array
-    ends = user[endpoint].tolist()
-    rays = zip(user[apex_].tolist(), user[through_].tolist(), strict=True)
-    attained = [ray if is_ray else (edge,) for ray, is_ray, edge in zip(
-        rays, on_ray.tolist(), user_edge.tolist(), strict=True)]  # fmt: skip
-    nearest = ["apex" if a else "perpendicular" for a in at_apex.tolist()]
-    found = list(zip(hi_texts, hi.tolist(), width.tolist(), ends, attained, nearest, strict=True))
-    return found, decided
+    values = {
+        "high_c": high_c,
+        "high_l": high_l,
+        "hi": hi,
+        "width": width,
+        "endpoint": user[endpoint],
+        "ray_from": np.where(on_ray, user[apex_], -1),
+        "ray_through": np.where(on_ray, user[through_], -1),
+        "line": line_edge,
+        "at_apex": at_apex,
+    }
+    return values, decided

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator
 import numpy as np
 
 from exactcap.reports.json_layouts import COMPACT, INDENTED, JsonLayout
-from exactcap.reports.table_columns import computed_rows
+from exactcap.reports.table_columns import ColumnGroup, computed_groups, computed_rows
 from exactcap.reports.table_rows import (
     BLOCK_ROWS,
     KIND_NAMES,
@@ -56,6 +56,7 @@ class JsonPieces:
         self.point = [layout.point % pair for pair in texts.vertex_texts]
         self.vertex_array = np.array(self.vertex, dtype=object)
         self.point_array = np.array(self.point, dtype=object)
+        self.edge_array = np.array(self.edge, dtype=object)
         self.head = {
             (kind_type, kind): layout.head
             % (
@@ -100,10 +101,9 @@ def json_texts(
                 )
             )
             filled[plain] = True
-        positions, computed = computed_rows(rows, block, end)
-        if positions:
-            texts[positions] = _json_decided(computed, pieces)
-            filled[positions] = True
+        for group in computed_groups(rows, block, end):
+            texts[group.positions] = _json_group(group, pieces)
+            filled[group.positions] = True
         missing = np.flatnonzero(~filled).tolist()
         for position, row in zip(missing, rows.rows_at(block, missing), strict=True):
             texts[position] = fallback(row) if isinstance(row, int) else _json_row(row, pieces)
@@ -134,33 +134,43 @@ def _json_row(row: Row, pieces: JsonPieces) -> str:
     )  # fmt: skip
 
 
-def _json_decided(rows: list[Row], pieces: JsonPieces) -> list[str]:
-    """:func:`_json_row` of many rows whose floats are all finite (a block's computed rows:
-    :func:`~exactcap.reports.table_columns.computed_rows`), inlined for speed."""
+def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
+    """The JSON texts of a group of computed rows (the same text as :func:`_json_row`),
+    laid out a column at a time by ``map`` over the layout's functions."""
     layout = pieces.layout
-    vertex, edge, point, head = pieces.vertex, pieces.edge, pieces.point, pieces.head
-    pair, interval_template, close = layout.pair, layout.interval, layout.close
-    ray, line, point_template = layout.ray, layout.line, layout.point
-    texts = []
-    for shape, kind_type, kind, first, second, foot, squared, distance, interval in rows:
-        lo = repr(distance)
-        text = pair(
-            head[kind_type, kind],
-            vertex[first],
-            vertex[second] if shape == 0 else edge[second],
-            point[first],
-            point[second] if shape == 0 else point_template % foot,
-            squared,
-            lo,
-        )
-        if interval is None:
-            texts.append(text + close)
-            continue
-        hi2, hi, width, endpoint, attained, nearest = interval
-        where = ray(*attained) if len(attained) == 2 else line(*attained)
-        ends = (squared, hi2, lo, repr(hi), repr(width))
-        texts.append(text + interval_template(*ends, endpoint, where, nearest))
-    return texts
+    heads = pieces.head_array[2 * group.types + group.kinds].tolist()
+    firsts = pieces.vertex_array[group.firsts].tolist()
+    first_points = pieces.point_array[group.firsts].tolist()
+    if group.feet is None:
+        seconds = pieces.vertex_array[group.seconds].tolist()
+        second_points = pieces.point_array[group.seconds].tolist()
+    else:
+        seconds = pieces.edge_array[group.seconds].tolist()
+        second_points = list(map(layout.point.__mod__, group.feet))
+    lo = list(map(repr, group.distances.tolist()))
+    columns = (heads, firsts, seconds, first_points, second_points, group.squared, lo)
+    intervals = group.intervals
+    if intervals is None:
+        return list(map(layout.whole_pair, *columns))
+    on_ray = intervals.ray_from >= 0
+    where = np.empty(len(on_ray), dtype=object)
+    where[on_ray] = list(
+        map(layout.ray, intervals.ray_from[on_ray].tolist(), intervals.ray_through[on_ray].tolist())
+    )
+    where[~on_ray] = list(map(layout.line, intervals.line[~on_ray].tolist()))
+    nearest = np.where(intervals.at_apex, "apex", "perpendicular").tolist()
+    closing = map(
+        layout.interval,
+        group.squared,
+        intervals.hi2,
+        lo,
+        map(repr, intervals.hi.tolist()),
+        map(repr, intervals.width.tolist()),
+        intervals.endpoint.tolist(),
+        where.tolist(),
+        nearest,
+    )
+    return list(map(str.__add__, map(layout.pair, *columns), closing))
 
 
 # -- text (the cells of the report's tables) -----------------------------------------------

@@ -26,8 +26,10 @@ def compare(polygon: Polygon) -> tuple[int, int]:
     for block in range(0, len(table), BLOCK_ROWS):
         end = min(len(table), block + BLOCK_ROWS)
         positions, values = computed_rows(rows, block, end)
-        assert positions == sorted(positions)
-        assert values == list(rows.rows_at(block, positions))
+        assert len(set(positions)) == len(positions) == len(values)
+        pairs = sorted(zip(positions, values, strict=True))
+        ascending = [position for position, _ in pairs]
+        assert [value for _, value in pairs] == list(rows.rows_at(block, ascending))
         computed += len(positions)
     meant = int(np.count_nonzero((table.witness >= 0) | (table.shape == 1)))
     return computed, meant
