@@ -66,6 +66,7 @@ from exactcap.geometry.polygon import Point
 from exactcap.progress import task
 
 __all__ = [
+    "DEFAULT_SAMPLES",
     "DEFAULT_TOLERANCE",
     "CaptureEnd",
     "DiscCapture",
@@ -405,9 +406,9 @@ def _refine(
     tolerance: Fraction,
     budget: int,
 ) -> ArcSamples | None:
-    """More samples near the bottlenecks of the brackets that are not narrow enough; None when
-    every bracket is, no unconverged bottleneck is near an arc, or ``budget`` samples are
-    in use.
+    """More samples near the bottlenecks of the brackets that are not narrow enough, never
+    more than ``budget`` in all; None when every bracket is narrow enough, no unconverged
+    bottleneck is near an arc, or ``budget`` samples are in use.
 
     A chord or tangent chain ``delta`` radians apart is within about ``r delta^2 / 8`` of its
     arc, so samples near a bottleneck are not spaced closer than an error of a quarter of the
@@ -430,7 +431,7 @@ def _refine(
         if refined.count >= budget:
             break
         for index, piece in enumerate(boundary.pieces):
-            if piece.kind != "arc":
+            if piece.kind != "arc" or refined.count >= budget:
                 continue
             assert piece.centre is not None
             dx, dy = point[0] - piece.centre[0], point[1] - piece.centre[1]
@@ -443,5 +444,6 @@ def _refine(
             position = (angle - start) / (stop - start)
             if -0.25 <= position <= 1.25:
                 clamped = min(max(position, 0.0), 1.0)
-                refined = refined.refined(index, clamped, spacing, stop - start)
+                limit = budget - refined.count
+                refined = refined.refined(index, clamped, spacing, stop - start, limit)
     return None if refined.positions == samples.positions else refined

@@ -89,15 +89,18 @@ class ArcSamples:
                 out[index] = tuple(k / count for k in range(1, count))
         return cls(out)
 
-    def refined(self, index: int, position: float, spacing: float, span: float) -> ArcSamples:
+    def refined(
+        self, index: int, position: float, spacing: float, span: float, limit: int = 7
+    ) -> ArcSamples:
         """Split the sample interval of arc ``index`` holding ``position`` (a fraction of the
         arc's angle ``span``) in up to eight parts, none much narrower than ``spacing``
-        radians: each round shrinks the chord error near a bottleneck about 64-fold."""
+        radians: each round shrinks the chord error near a bottleneck about 64-fold. At
+        most ``limit`` samples are added."""
         old = self.positions.get(index, ())
         cuts = [0.0, *old, 1.0]
         k = min(max(bisect.bisect_left(cuts, position) - 1, 0), len(cuts) - 2)
         low, high = cuts[k], cuts[k + 1]
-        parts = min(8, math.ceil((high - low) * span / spacing))
+        parts = min(8, limit + 1, math.ceil((high - low) * span / spacing))
         if parts <= 1:
             return self
         added = set(old)

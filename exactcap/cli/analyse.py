@@ -18,6 +18,7 @@ from exactcap.cli.common import (
     add_radius_option,
     add_selection_options,
     add_stretching_option,
+    bounded_int,
     exact_number,
     limits_of,
     selection_of,
@@ -84,6 +85,16 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         ),
     )
     analyse_parser.add_argument(
+        "--arc-samples",
+        type=bounded_int(0, 1 << 16),
+        default=None,
+        help=(
+            "with --radius and --global: how many arc samples the refinement of the capture "
+            "brackets may add (default 256); more narrows the brackets, each round costs "
+            "two sweeps over the polygon and the samples"
+        ),
+    )
+    analyse_parser.add_argument(
         "--engine",
         choices=["exact", "float"],
         default="exact",
@@ -105,6 +116,8 @@ def run(arguments: argparse.Namespace) -> int:
         raise InputError("--full-exact is for disc fingers (--radius R)")
     if arguments.tolerance is not None and not (radius > 0 and arguments.global_openings):
         raise InputError("--tolerance is for disc fingers with --global (--radius R --global)")
+    if arguments.arc_samples is not None and not (radius > 0 and arguments.global_openings):
+        raise InputError("--arc-samples is for disc fingers with --global (--radius R --global)")
     if arguments.tolerance is not None and not 0 < arguments.tolerance < 1:
         raise InputError(f"--tolerance must be in (0, 1), not {arguments.tolerance}")
     if arguments.jsonl and (radius > 0 or arguments.engine == "float" or arguments.global_openings):
@@ -171,10 +184,11 @@ def _run_disc(
         analysis = select_grasps(analysis, types, arguments.immobilizing, arguments.top or None)
     captures = None
     if arguments.global_openings:
-        from exactcap.cages.disc_capture import DEFAULT_TOLERANCE, disc_captures
+        from exactcap.cages.disc_capture import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, disc_captures
 
         tolerance = arguments.tolerance or DEFAULT_TOLERANCE
-        captures = disc_captures(analysis, tolerance=tolerance)
+        samples = DEFAULT_SAMPLES if arguments.arc_samples is None else arguments.arc_samples
+        captures = disc_captures(analysis, tolerance=tolerance, max_samples=samples)
     if arguments.json:
         document = disc_document(analysis)
         if captures is not None:

@@ -250,3 +250,32 @@ def test_cli_global_disc_text_and_json(capsys, tmp_path) -> None:
     assert "sqrt(331157/8836" in capsys.readouterr().out
     assert main(["analyse", fork, "--radius", "1/4", "--json"]) == 0
     assert "sqrt(331157/8836" in capsys.readouterr().out
+
+
+def test_cli_arc_samples_is_the_refinement_budget(capsys, tmp_path) -> None:
+    """``--arc-samples 0`` stops every bracket at the first round's samples; a budget lets
+    the refinement add samples (never more than asked) and never widens a bracket: the
+    same brackets as the API's ``max_samples``."""
+    import json
+
+    from exactcap.cli import main
+
+    path = tmp_path / "star12.json"
+    path.write_text(json.dumps({"vertices": STAR12}))
+    base = ["analyse", str(path), "--radius", "1/2", "--global", "--json", "--tolerance", "1e-12"]
+    captured = {}
+    for budget in (0, 48):
+        assert main([*base, "--arc-samples", str(budget)]) == 0
+        document = json.loads(capsys.readouterr().out)
+        captured[budget] = [g["capture"] for g in document["grasps"] if "capture" in g]
+    initial = {c["arc_samples"] for c in captured[0]}
+    assert len(initial) == 1 and all(c["rounds"] == 1 for c in captured[0])
+    for none, some in zip(captured[0], captured[48], strict=True):
+        assert none["arc_samples"] <= some["arc_samples"] <= none["arc_samples"] + 48
+        assert some["width"] <= none["width"] + 1e-15
+    api = disc_captures(
+        analyse_disc(Polygon(STAR12), Fraction(1, 2)), tolerance=Fraction(1, 10**12), max_samples=48
+    )
+    assert [c.samples for c in api] == [c["arc_samples"] for c in captured[48]]
+    pairs = zip(captured[0], captured[48], strict=True)
+    assert any(some["arc_samples"] > none["arc_samples"] for none, some in pairs)

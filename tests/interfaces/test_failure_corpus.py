@@ -135,6 +135,12 @@ CASES: dict[str, Case] = {
     "analyse: tolerance not a number": case(
         "analyse", "@p.json", "--radius", "1", "--global", "--tolerance", "tiny",
         message="not an exact number", files=P),
+    "analyse: arc samples without global": case(
+        "analyse", "@p.json", "--radius", "1", "--arc-samples", "64",
+        message="--arc-samples is for disc fingers with --global", files=P),
+    "analyse: arc samples past the bound": case(
+        "analyse", "@p.json", "--radius", "1", "--global", "--arc-samples", "70000",
+        message="must be from 0 to 65536", files=P),
     "analyse: unknown engine": case("analyse", "@p.json", "--engine", "gpu",
                                     message="invalid choice", files=P),
     "analyse: control characters in the name": case(
