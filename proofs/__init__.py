@@ -20,6 +20,7 @@ from proofs import (
     endpoints,
     grown_boundary,
     lemma1,
+    rounding_test,
     type2_reduction,
 )
 
@@ -36,4 +37,5 @@ MODULES = (
     capture_pieces,
     cage_certificate,
     disc_bracket,
+    rounding_test,
 )

@@ -16,6 +16,7 @@ from proofs import (
     endpoints,
     grown_boundary,
     lemma1,
+    rounding_test,
     type2_reduction,
 )
 from proofs.support import ProofFailure, cross, dot, sub
@@ -61,6 +62,16 @@ def test_convex_escape_fails_with_wrong_identity() -> None:
         convex_escape.verify(
             binet=lambda t, nu1, nu2: sympy.Integer(2) * dot(t, t) * cross(nu1, nu2)
         )
+
+
+def test_rounding_test_fails_with_bounds_too_small() -> None:
+    """The worst corners reach about 2e, 10e and the margin needs 8e: smaller claims fail."""
+    with pytest.raises(ProofFailure, match="one root"):
+        rounding_test.verify(root_bound=1)
+    with pytest.raises(ProofFailure, match="difference of squares"):
+        rounding_test.verify(refined_bound=9)
+    with pytest.raises(ProofFailure, match="margin"):
+        rounding_test.verify(margin=6)
 
 
 def test_proofs_run_as_a_module() -> None:

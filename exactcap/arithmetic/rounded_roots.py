@@ -23,7 +23,8 @@ The test: ``f``, the double nearest to the approximation ``y``, is the double ne
 in 64 bits). With the margin ``E = 8e S`` (``S = y`` for one root), the rounded comparisons
 ``fl(y - E) > m-`` and ``fl(y + E) < m+`` prove it: ``fl(y - E) <= (y - E) + e |y - E|``
 gives ``v >= y - 5e S > m- + e S (8 - 8e - 1 - 8e - 5) > m-``, and the same above. A value
-within ``E`` of a midpoint (about 2 in 1000), or not finite, stays undecided.
+within ``E`` of a midpoint (about 2 in 1000), or not finite, stays undecided. The bounds
+are checked, corner by corner of their rounding errors, in ``proofs/rounding_test.py``.
 
 Where ``longdouble`` has fewer than 64 significant bits, or its arithmetic is found at
 import not to carry them (:func:`_extended_arithmetic`), nothing is decided: every entry
