@@ -16,6 +16,7 @@ from proofs import (
     convex_convex,
     convex_escape,
     disc_bracket,
+    disc_release,
     dstar_bound,
     endpoints,
     grown_boundary,
@@ -37,5 +38,6 @@ MODULES = (
     capture_pieces,
     cage_certificate,
     disc_bracket,
+    disc_release,
     rounding_test,
 )

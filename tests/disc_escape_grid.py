@@ -155,6 +155,7 @@ class DiscEscapeGrid:
         cells_cap = span if cap is None else float(cap / self.spacing)
         self.cap = min(math.ceil(cells_cap) ** 2 + 1, math.ceil(span) ** 2 + 1)
         self._levels: Array | None = None
+        self._release: Array | None = None
 
     # -- construction ------------------------------------------------------------------------
     def _free_points(self, ci: Array, cj: Array) -> tuple[Array, Array]:
@@ -262,19 +263,7 @@ class DiscEscapeGrid:
             weight[row : row + 512] = np.minimum(di * di + dj * dj, self.cap)
         level = np.full_like(weight, self.cap)
         np.fill_diagonal(level, 0)
-        sweeps = []
-        for direction, (di_, dj_) in enumerate(DIRECTIONS):
-            coordinate = self.ci if di_ else self.cj
-            step = di_ or dj_
-            lines: dict[int, list[tuple[int, int]]] = {}
-            for a, b in self.moves[direction]:
-                lines.setdefault(int(coordinate[a]), []).append((a, b))
-            sweeps.append(
-                [
-                    (np.array([a for a, _ in lines[c]]), np.array([b for _, b in lines[c]]))
-                    for c in sorted(lines, reverse=step < 0)
-                ]
-            )
+        sweeps = self._sweeps()
         # dirty[d, p]: row p (the first centre at p) changed since it last fed direction d
         dirty = np.ones((len(sweeps), size), dtype=bool)
         changed = True
@@ -302,6 +291,78 @@ class DiscEscapeGrid:
                 changed = True
         self._levels = level
         return level
+
+    def release_levels(self) -> Array:
+        """Every configuration's *release level* in squared cells: the largest, over grid
+        paths from it to a configuration with a centre on the grid's outer frame, of the
+        least opening along the path (from the frame the centres reach infinity with the
+        opening never decreasing: move that centre along the ray from the other through it,
+        which leaves the grid's rectangle, and with it the polygon, behind). The mirror of
+        :meth:`levels`: the same sweeps with max and min exchanged. Openings above ``cap``
+        count as ``cap``."""
+        if self._release is not None:
+            return self._release
+        dtype = np.uint16 if self.cap < 2**16 else np.uint32
+        size = len(self.points)
+        ci, cj = self.ci.astype(np.int32), self.cj.astype(np.int32)
+        weight = np.empty((size, size), dtype=dtype)
+        for row in range(0, size, 512):
+            di = ci[row : row + 512, None] - ci[None, :]
+            dj = cj[row : row + 512, None] - cj[None, :]
+            weight[row : row + 512] = np.minimum(di * di + dj * dj, self.cap)
+        on_frame = (ci == ci.min()) | (ci == ci.max()) | (cj == cj.min()) | (cj == cj.max())
+        level = np.zeros_like(weight)
+        level[on_frame, :] = weight[on_frame, :]
+        level[:, on_frame] = weight[:, on_frame]
+        sweeps = self._sweeps()
+        dirty = np.ones((len(sweeps), size), dtype=bool)
+        changed = True
+        while changed:
+            changed = False
+            for direction, sweep in enumerate(sweeps):
+                for sources, targets in sweep:
+                    pick = dirty[direction, sources]
+                    if not pick.any():
+                        continue
+                    fed, fedto = sources[pick], targets[pick]
+                    dirty[direction, fed] = False
+                    old = level[fedto]
+                    new = np.maximum(old, np.minimum(level[fed], weight[fedto]))
+                    rows = (new > old).any(axis=1)
+                    if rows.any():
+                        level[fedto[rows]] = new[rows]
+                        dirty[:, fedto[rows]] = True
+                        changed = True
+            swapped = level.T.copy()
+            rows = (swapped > level).any(axis=1)
+            if rows.any():
+                np.maximum(level, swapped, out=level)
+                dirty[:, rows] = True
+                changed = True
+        self._release = level
+        return level
+
+    def _sweeps(self) -> list[list[tuple[Array, Array]]]:
+        """Per direction, the free moves grouped by grid line, in sweep order."""
+        sweeps = []
+        for direction, (di_, dj_) in enumerate(DIRECTIONS):
+            coordinate = self.ci if di_ else self.cj
+            step = di_ or dj_
+            lines: dict[int, list[tuple[int, int]]] = {}
+            for a, b in self.moves[direction]:
+                lines.setdefault(int(coordinate[a]), []).append((a, b))
+            sweeps.append(
+                [
+                    (np.array([a for a, _ in lines[c]]), np.array([b for _, b in lines[c]]))
+                    for c in sorted(lines, reverse=step < 0)
+                ]
+            )
+        return sweeps
+
+    def release_level2(self, start: tuple[Point, Point]) -> Fraction:
+        """The squared release level of ``start`` (two grid points), exactly."""
+        p, q = (self.index[self._cell(point)] for point in start)
+        return int(self.release_levels()[p, q]) * self.spacing**2
 
     def escape_level2(self, start: tuple[Point, Point]) -> Fraction | None:
         """The squared escape level of ``start`` (two grid points), exactly; None when no

@@ -12,6 +12,7 @@ from proofs import (
     convex_convex,
     convex_escape,
     disc_bracket,
+    disc_release,
     dstar_bound,
     endpoints,
     grown_boundary,
@@ -62,6 +63,11 @@ def test_convex_escape_fails_with_wrong_identity() -> None:
         convex_escape.verify(
             binet=lambda t, nu1, nu2: sympy.Integer(2) * dot(t, t) * cross(nu1, nu2)
         )
+
+
+def test_disc_release_fails_with_a_wrong_lagrange_identity() -> None:
+    with pytest.raises(ProofFailure, match="Lagrange"):
+        disc_release.verify(lagrange=lambda delta, y: dot(delta, y) ** 2)
 
 
 def test_rounding_test_fails_with_bounds_too_small() -> None:

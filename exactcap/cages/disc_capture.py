@@ -58,7 +58,9 @@ from exactcap.cages.disc_chains import (
     build_outer,
     point_segment_d2,
 )
+from exactcap.cages.free_space import Triangulation
 from exactcap.cages.merge_tree import exact_order
+from exactcap.cages.release import VertexPairCover
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.discs.grown import GrownBoundary
 from exactcap.errors import InvariantError
@@ -66,11 +68,17 @@ from exactcap.geometry.polygon import Point
 from exactcap.progress import task
 
 __all__ = [
+    "DEFAULT_ROUNDS",
     "DEFAULT_SAMPLES",
     "DEFAULT_TOLERANCE",
     "CaptureEnd",
     "DiscCapture",
+    "bracket_result",
+    "d2_to_segment",
     "disc_captures",
+    "escape_levels",
+    "locate",
+    "refine_samples",
     "segment_clear",
     "squeezing_grasps",
 ]
@@ -101,7 +109,9 @@ class CaptureEnd:
 
 @dataclass(frozen=True)
 class DiscCapture:
-    """The bracket of one squeezing grasp: ``lower <= d+ <= upper`` (module docstring).
+    """The bracket of one grasp's opening: ``lower <= d+ <= upper`` for the capture of a
+    squeezing grasp (module docstring), ``lower <= d- <= upper`` for the release of a
+    stretching one (:mod:`exactcap.cages.disc_release`).
 
     ``upper`` is None when no outer bound could be certified (``reason`` says why).
     ``exact`` when both ends are equal; ``converged`` when ``upper - lower <= tolerance *
@@ -178,19 +188,20 @@ def disc_captures(
                 why = reason
                 if upper is None and why is None:
                     why = "a finger's move onto the outer polygon leaves the free space"
+                lower = lowers[index]
                 results.append(
-                    _result(grasp, lowers[index], upper, tolerance, round_number, samples, why)
+                    bracket_result(grasp, lower, upper, tolerance, round_number, samples, why)
                 )
             advance(1)
             allowance = min(budget, samples.count + max(max_samples // 4, 1))
-            refined = _refine(boundary, samples, results, tolerance, allowance)
+            refined = refine_samples(boundary, samples, results, tolerance, allowance)
             if refined is None:
                 break
             samples = refined
     return results
 
 
-def _result(
+def bracket_result(
     grasp: DiscGrasp,
     lower: CaptureEnd,
     upper: CaptureEnd | None,
@@ -199,10 +210,12 @@ def _result(
     samples: ArcSamples,
     reason: str | None,
 ) -> DiscCapture:
+    """The bracket from its two ends (``upper`` None: not certified), with whether it is
+    exact and whether it is narrower than ``tolerance`` relatively."""
     if upper is None:
         return DiscCapture(grasp, lower, None, False, False, rounds, samples.count, reason)
     if (upper.squared - lower.squared).sign() < 0:
-        raise InvariantError("a disc capture bracket with lower > upper")
+        raise InvariantError("a disc bracket with lower > upper")
     exact = (upper.squared - lower.squared).sign() == 0
     width = upper.value - lower.value
     converged = exact or (width - upper.value * tolerance).sign() <= 0
@@ -214,11 +227,12 @@ def _lower_ends(
     boundary: GrownBoundary, inner: GridPolygon, grasps: Sequence[DiscGrasp]
 ) -> list[CaptureEnd]:
     cover = FreeSpaceCover(inner.polygon.ring)
+    tri, scale = cover.triangulation, cover.ring.frame.scale
     pieces = [
-        cover.piece(_locate(cover, grasp.fingers[0]), _locate(cover, grasp.fingers[1]))
+        cover.piece(locate(tri, scale, grasp.fingers[0]), locate(tri, scale, grasp.fingers[1]))
         for grasp in grasps
     ]
-    levels = _escape_levels(cover, pieces)
+    levels = escape_levels(cover, pieces)
     tower = boundary.tower
     out = []
     for grasp, piece in zip(grasps, pieces, strict=True):
@@ -238,8 +252,9 @@ def _upper_ends(
 ) -> list[CaptureEnd | None]:
     cover = FreeSpaceCover(outer.polygon.ring)
     moved = [_moved_fingers(outer, grasp, index) for index, grasp in enumerate(grasps)]
-    pieces = [cover.piece(_locate(cover, p), _locate(cover, q)) for p, q in moved]
-    levels = _escape_levels(cover, pieces)
+    tri, scale = cover.triangulation, cover.ring.frame.scale
+    pieces = [cover.piece(locate(tri, scale, p), locate(tri, scale, q)) for p, q in moved]
+    levels = escape_levels(cover, pieces)
     tower = boundary.tower
     out: list[CaptureEnd | None] = []
     for index, grasp in enumerate(grasps):
@@ -274,11 +289,13 @@ def _moves_clear(boundary: GrownBoundary, grasp: DiscGrasp, index: int, outer: G
     )
 
 
-def _escape_levels(
-    cover: FreeSpaceCover, pieces: Sequence[int]
+def escape_levels(
+    cover: FreeSpaceCover | VertexPairCover, pieces: Sequence[int], descending: bool = False
 ) -> dict[int, tuple[Fraction, tuple[Point, Point] | None]]:
-    """For each piece, the least level at which its class holds the root's piece (user
-    units, exactly) and the witness of that link. A Kruskal sweep in exact order. O(L log L)."""
+    """For each piece (node), the least level at which its class holds the root's (user
+    units, exactly) and the witness of that link: a Kruskal sweep in exact order. With
+    ``descending`` the greatest level, links taken from the top (superlevel sets: the
+    release sweep's vertex-pair cover). O(L log L)."""
     ring = cover.ring
     parent = list(range(len(cover.node_values)))
 
@@ -296,7 +313,8 @@ def _escape_levels(
         else:
             waiting.setdefault(piece, []).append(piece)
     root = cover.root
-    for link in exact_order(cover.link_values):
+    order = exact_order(cover.link_values)
+    for link in reversed(order) if descending else order:
         if not waiting:
             break
         a, b = (find(end) for end in cover.link_ends[link])
@@ -316,15 +334,14 @@ def _escape_levels(
         if moved:
             waiting.setdefault(a, []).extend(moved)
     if waiting:
-        raise InvariantError("a piece of the free space never reaches the diagonal")
+        raise InvariantError("a piece of the free space never reaches the root's class")
     return out
 
 
-def _locate(cover: FreeSpaceCover, point: SurdPoint | Point) -> int:
-    """A triangle of the cover's free space holding ``point`` (closed), decided exactly;
-    floats only choose the order in which triangles are tried."""
-    tri = cover.triangulation
-    scale = cover.ring.frame.scale
+def locate(tri: Triangulation, scale: int, point: SurdPoint | Point) -> int:
+    """A triangle of a free-space triangulation (frame coordinates, ``scale`` frame units a
+    user unit) holding ``point`` (user units, closed), decided exactly; floats only choose
+    the order in which triangles are tried. O(m) exact tests at worst."""
     px, py = point[0] * scale, point[1] * scale
     fx, fy = float(px), float(py)
 
@@ -373,7 +390,7 @@ def segment_clear(boundary: GrownBoundary, a: SurdPoint, target: Point) -> bool:
         if d2 < r * r:
             return False
         for v in (u, w):
-            if (_d2_to_segment(tower, v, a, target) - r * r).sign() < 0:
+            if (d2_to_segment(tower, v, a, target) - r * r).sign() < 0:
                 return False
     return True
 
@@ -383,7 +400,7 @@ def _upper_abs(value: Surd) -> Fraction:
     return max(abs(low), abs(high))
 
 
-def _d2_to_segment(tower: SqrtTower, v: Point, a: SurdPoint, b: Point) -> Surd:
+def d2_to_segment(tower: SqrtTower, v: Point, a: SurdPoint, b: Point) -> Surd:
     """Squared distance from the rational ``v`` to the segment from the surd ``a`` to ``b``."""
     dx, dy = b[0] - a[0], b[1] - a[1]
     px, py = v[0] - a[0], v[1] - a[1]
@@ -399,7 +416,7 @@ def _d2_to_segment(tower: SqrtTower, v: Point, a: SurdPoint, b: Point) -> Surd:
 
 
 # -- refinement ----------------------------------------------------------------------------------
-def _refine(
+def refine_samples(
     boundary: GrownBoundary,
     samples: ArcSamples,
     results: Sequence[DiscCapture],

@@ -27,6 +27,7 @@ from exactcap.errors import InputError
 from exactcap.inputs.polygon_files import load_polygon
 
 if TYPE_CHECKING:
+    from exactcap.cages.disc_capture import DiscCapture
     from exactcap.geometry.polygon import Polygon
 
 __all__ = ["add_parser", "run"]
@@ -182,26 +183,31 @@ def _run_disc(
     analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
     if types is not None or arguments.immobilizing or arguments.top:
         analysis = select_grasps(analysis, types, arguments.immobilizing, arguments.top or None)
-    captures = None
+    captures: list[DiscCapture] | None = None
+    releases: list[DiscCapture] = []
     if arguments.global_openings:
         from exactcap.cages.disc_capture import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, disc_captures
 
         tolerance = arguments.tolerance or DEFAULT_TOLERANCE
+        from exactcap.cages.disc_release import disc_releases
+
         samples = DEFAULT_SAMPLES if arguments.arc_samples is None else arguments.arc_samples
         captures = disc_captures(analysis, tolerance=tolerance, max_samples=samples)
+        releases = disc_releases(analysis, tolerance=tolerance, max_samples=samples)
     if arguments.json:
         document = disc_document(analysis)
         if captures is not None:
             from exactcap.reports.disc_capture import attach_captures
 
-            attach_captures(document, analysis, captures)
+            attach_captures(document, analysis, captures, releases)
         sys.stdout.write(dumps(document))
     else:
         sys.stdout.write(render_disc_report(analysis, full_exact=arguments.full_exact))
         if captures is not None:
-            from exactcap.reports.disc_capture import render_capture_table
+            from exactcap.reports.disc_capture import render_capture_table, render_release_table
 
             sys.stdout.write(render_capture_table(analysis, captures))
+            sys.stdout.write(render_release_table(analysis, releases))
     return EXIT_OK
 
 

@@ -1,6 +1,8 @@
-"""Text and JSON output of the whole-polygon capture brackets of disc grasps (``--global``).
+"""Text and JSON output of the whole-polygon brackets of disc grasps (``--global``): the
+capture opening of squeezing grasps and the release opening of stretching ones.
 
-Each bracket end is an exact square root (``exactcap.cages.disc_capture``); text shows the
+Each bracket end is an exact square root (``exactcap.cages.disc_capture``,
+``exactcap.cages.disc_release``); text shows the
 correctly rounded value and the exact square when it is short, JSON both in full. The
 order is the disc analysis's, so the output is deterministic.
 """
@@ -16,11 +18,24 @@ from exactcap.cages.disc_capture import CaptureEnd, DiscCapture
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.geometry.polygon import Point
 
-__all__ = ["LOCAL", "RULE", "attach_captures", "capture_entry", "render_capture_table"]
+__all__ = [
+    "LOCAL",
+    "RELEASE_RULE",
+    "RULE",
+    "attach_captures",
+    "capture_entry",
+    "render_capture_table",
+    "render_release_table",
+]
 
 #: What makes the two ends a bracket, in one line (text and JSON).
 RULE = (
     "lower = escape level of the grasp on a rational polygon inside the grown one, upper = on "
+    "one around it, reached from the grasp by straight moves checked to stay free"
+)
+#: The same for the release bracket of a stretching grasp.
+RELEASE_RULE = (
+    "upper = release level of the grasp on a rational polygon inside the grown one, lower = on "
     "one around it, reached from the grasp by straight moves checked to stay free"
 )
 #: Why the bracket does not replace a local "not covered" interval.
@@ -49,8 +64,9 @@ def _end(end: CaptureEnd | None) -> dict[str, Any] | None:
     }
 
 
-def capture_entry(capture: DiscCapture) -> dict[str, Any]:
-    """The ``"capture"`` object of one grasp in ``analyse --radius R --global --json``."""
+def capture_entry(capture: DiscCapture, rule: str = RULE) -> dict[str, Any]:
+    """The ``"capture"`` object of one grasp in ``analyse --radius R --global --json`` (with
+    :data:`RELEASE_RULE`, the ``"release"`` object of a stretching grasp: the same keys)."""
     width = capture.width
     return {
         "lower": _end(capture.lower),
@@ -65,21 +81,29 @@ def capture_entry(capture: DiscCapture) -> dict[str, Any]:
         "rounds": capture.rounds,
         "arc_samples": capture.samples,
         "reason": capture.reason,
-        "rule": RULE,
+        "rule": rule,
     }
 
 
 def attach_captures(
-    document: dict[str, Any], analysis: DiscAnalysis, captures: Sequence[DiscCapture]
+    document: dict[str, Any],
+    analysis: DiscAnalysis,
+    captures: Sequence[DiscCapture],
+    releases: Sequence[DiscCapture] = (),
 ) -> dict[str, Any]:
-    """Add ``"capture"`` to each squeezing grasp of a :func:`disc_document` (in place)."""
+    """Add ``"capture"`` to each squeezing grasp of a :func:`disc_document` and
+    ``"release"`` to each stretching grasp with a bracket (in place)."""
     by_grasp = {id(c.grasp): c for c in captures}
+    released = {id(r.grasp): r for r in releases}
     for entry, grasp in zip(document["grasps"], analysis.grasps, strict=True):
         capture = by_grasp.get(id(grasp))
         if capture is not None:
             entry["capture"] = capture_entry(capture)
             if grasp.interval is None:
                 entry["interval"]["local"] = LOCAL
+        release = released.get(id(grasp))
+        if release is not None:
+            entry["release"] = capture_entry(release, RELEASE_RULE)
     return document
 
 
@@ -129,4 +153,36 @@ def render_capture_table(analysis: DiscAnalysis, captures: Sequence[DiscCapture]
         if grasp.interval is None:
             lines.append(f"     local interval: {LOCAL}")
     lines.append("  (features: c = grown-boundary corner, p = piece, as listed above)")
+    return "\n".join(lines) + "\n"
+
+
+def render_release_table(analysis: DiscAnalysis, releases: Sequence[DiscCapture]) -> str:
+    """The release brackets' text table (``--global``), after the capture table; empty
+    when no stretching grasp is listed."""
+    if not releases:
+        return ""
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
+    lines = [
+        "",
+        "Whole polygon, release opening d- of the disc centres of stretching grasps (exact "
+        "bracket lower <= d- <= upper):",
+        f"  {RELEASE_RULE}",
+        "  #  features  lower        upper        width     lower^2  upper^2",
+    ]
+    for release in releases:
+        grasp, upper = release.grasp, release.upper
+        assert upper is not None  # |g| bounds every release opening
+        width = "0 (exact)" if release.exact else f"{float(release.width or 0):.2g}"
+        lines.append(
+            f"  {number[id(grasp)]:<2} {_grasp_name(analysis, grasp):<9} "
+            f"{float(release.lower.value):<12.10g} {float(upper.value):<12.10g} {width:<9} "
+            f"{_short(release.lower.squared)}  {_short(upper.squared)}"
+        )
+        if release.reason:
+            lines.append(f"     lower: {release.reason}")
+        elif not release.converged:
+            lines.append(
+                f"     not narrower than the tolerance after {release.rounds} rounds "
+                f"({release.samples} arc samples)"
+            )
     return "\n".join(lines) + "\n"
