@@ -1,4 +1,5 @@
-"""Independent validation of the disc capture brackets by a grid escape search (slow).
+"""Independent validation of the disc capture brackets by a grid escape search (slow), and
+of the release brackets by the mirrored search (:func:`release_check`, at the end).
 
 ``tests/disc_escape_grid.py`` shares no code with exactcap's disc, bracket or sweep code:
 its free grid points and moves keep the disc centre more than ``r`` from the polygon,
@@ -38,6 +39,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -46,6 +48,7 @@ import pytest
 from benchmarks.polygons import random_star_polygon
 from exactcap import Polygon
 from exactcap.cages.disc_capture import disc_captures
+from exactcap.cages.disc_release import disc_releases
 from exactcap.discs.grasps import analyse_disc
 from exactcap.errors import PolygonError
 from tests.cages.test_disc_capture import STAR10, STAR12
@@ -194,3 +197,84 @@ def test_random_stars_escape_between_the_bracket_ends() -> None:
         total.add(tally, f"star({n}, {seed}) r={radius}")
     print(total.summary())  # shown with -s
     assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
+
+
+# -- release brackets (stretching grasps) ----------------------------------------------------
+def _least_along_join(grasp_fingers, start) -> float:
+    """The least opening while both centres move straight from the grasp to ``start`` (the
+    distance from the origin to the segment of differences; doubles)."""
+    (ax, ay), (bx, by) = ((float(x), float(y)) for x, y in grasp_fingers)
+    (px, py), (qx, qy) = ((float(x), float(y)) for x, y in start)
+    d0, d1 = (ax - bx, ay - by), (px - qx, py - qy)
+    ex, ey = d1[0] - d0[0], d1[1] - d0[1]
+    length2 = ex * ex + ey * ey
+    t = 0.0 if length2 == 0 else min(max(-(d0[0] * ex + d0[1] * ey) / length2, 0.0), 1.0)
+    return math.hypot(d0[0] + t * ex, d0[1] + t * ey)
+
+
+def release_check(vertices, radius: Fraction, spacing: Fraction = SPACING) -> Tally:
+    """Grid checks of every release bracket of ``vertices`` at ``radius``
+    (``exactcap.cages.disc_release``; the grid's :meth:`~tests.disc_escape_grid.
+    DiscEscapeGrid.release_levels`).
+
+    The grid's release level ``R(s)`` of a start ``s`` is the least opening of a real path
+    to the frame, so ``d-(s) >= R(s)``; joining the grasp straight to ``s`` keeps the
+    opening at least ``j`` (the least along the join), so ``d-(g) >= min(j, R(s))``:
+
+    * **upper side** (proof): where ``j > upper`` (the start *fits* above the upper end) a
+      grid release above ``upper`` would put ``d-(g)`` above it: ``R(s) <= upper``, exactly.
+    * **lower side** (evidence): ``d-(s) >= min(j, d-(g)) >= min(j, lower)`` and the grid finds
+      a release within its discretisation cost, ``5 h`` (as for capture, mirrored):
+      ``R(s) >= min(j, lower) - 5 h``.
+    """
+    polygon = Polygon(vertices)
+    releases = disc_releases(analyse_disc(polygon, radius), max_samples=64)
+    tally = Tally()
+    if not releases:
+        return tally
+    top = max(float(r.grasp.distance2) ** 0.5 for r in releases)
+    slack = float(ALLOWANCE * spacing)
+    grid = DiscEscapeGrid(list(polygon.vertices), radius, spacing, margin=3, cap=Fraction(top) + 4)
+    for release in releases:
+        assert release.upper is not None
+        assert (release.upper.squared - release.lower.squared).sign() >= 0
+        assert (release.grasp.distance2 - release.upper.squared).sign() >= 0
+        fingers = [(float(x), float(y)) for x, y in release.grasp.fingers]
+        near = [grid.near_free(f, 8) for f in fingers]
+        tally.grasps += 1
+        if not all(near):
+            continue
+        fits = False
+        upper, lower = float(release.upper.value), float(release.lower.value)
+        for start in itertools.product(*near):
+            level2 = grid.release_level2(start)
+            join = _least_along_join(release.grasp.fingers, start)
+            where = (release.grasp.first, release.grasp.second, start, float(level2) ** 0.5)
+            if join > upper * (1 + 1e-9):
+                fits = True
+                assert (release.upper.squared - release.upper.squared.tower(level2)).sign() >= 0, (
+                    where
+                )
+            assert float(level2) ** 0.5 >= min(join, lower) - slack, ("far below lower", *where)
+        tally.upper += 1
+        tally.both += fits
+    return tally
+
+
+UNDERCUT_SEEDS = range(4)
+
+
+def test_release_brackets_hold_on_the_grid() -> None:
+    """The dovetail and random undercuts (tests/cages/test_disc_release.py) at r = 1/10, 1/2:
+    every grasp with joined starts is checked on the lower side, most on the upper one
+    (``Tally.upper`` counts the lower side here, ``both`` the grasps with a start that fits
+    above ``upper``)."""
+    from tests.cages.test_disc_release import DOVETAIL, undercut
+
+    total = Tally()
+    polygons = [("dovetail", DOVETAIL)] + [(f"undercut {s}", undercut(s)) for s in UNDERCUT_SEEDS]
+    for (name, vertices), radius in itertools.product(polygons, RADII):
+        total.add(release_check(vertices, radius), f"{name} r={radius}")
+    print(total.summary())  # shown with -s
+    assert total.grasps >= 10 and total.upper == total.grasps, total.summary()
+    assert 3 * total.both >= 2 * total.grasps, total.summary()  # last run: 10 of 10

@@ -97,9 +97,9 @@ def undercut(seed: int) -> list[list[int]]:
     """A random polygon with an undercut cavity (so a stretching grasp): the dovetail with
     its four cavity corners and outer box moved at random, integers, reproducible."""
     rng = random.Random(seed)
-    floor_left, floor_right = -rng.randint(4, 7), rng.randint(4, 7)
-    mouth_left, mouth_right = floor_left + rng.randint(2, 3), floor_right - rng.randint(2, 3)
-    depth, tilt = rng.randint(6, 10), rng.randint(-1, 1)
+    floor_left, floor_right = -rng.randint(5, 7), rng.randint(5, 7)
+    mouth_left, mouth_right = floor_left + rng.randint(3, 4), floor_right - rng.randint(3, 4)
+    depth, tilt = rng.randint(5, 8), rng.randint(-1, 1)
     return [
         [-12, -5], [12, -5], [12, depth + 2], [mouth_right, depth + 2],
         [floor_right, tilt], [floor_left, 0], [mouth_left, depth + 2], [-12, depth + 2],
