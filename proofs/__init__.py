@@ -20,6 +20,7 @@ from proofs import (
     endpoints,
     grown_boundary,
     lemma1,
+    release_certificate,
     type2_reduction,
 )
 
@@ -35,5 +36,6 @@ MODULES = (
     grown_boundary,
     capture_pieces,
     cage_certificate,
+    release_certificate,
     disc_bracket,
 )
