@@ -43,7 +43,7 @@ from exactcap.cages.merge_tree import Ratio
 from exactcap.errors import InputError, InvariantError
 from exactcap.geometry.polygon import Polygon
 
-__all__ = ["CageWitnesses", "judge", "parse_question"]
+__all__ = ["QUESTIONS", "CageWitnesses", "judge", "parse_question"]
 
 Feature = tuple[str, int]
 
@@ -202,20 +202,33 @@ def _pair(piece: int, m: int) -> list[int]:
     return list(divmod(piece, m))
 
 
-def parse_question(raw: dict[str, Any], where: str, exact: Any) -> dict[str, Fraction] | None:
-    """A claim's cage question: ``{"capture": d}`` (``d+`` is exactly ``d``), ``{"caged": c}``
-    (the part cannot escape at opening ``c``, that is ``c < d+``) or ``{"converges": c}``
-    (squeezing from opening ``c`` ends in this grasp: ``c`` below the convergence opening);
-    at most one, ``>= 0``."""
-    asked = [key for key in ("capture", "caged", "converges") if raw.get(key) is not None]
+#: The questions a claim may ask of each kind of grasp.
+QUESTIONS = {"squeezing": ("capture", "caged", "converges"), "stretching": ("release", "held")}
+
+
+def parse_question(
+    raw: dict[str, Any], where: str, exact: Any, kind: str = "squeezing"
+) -> dict[str, Fraction] | None:
+    """A claim's whole-polygon question, at most one, ``>= 0``. Squeezing claims may ask
+    ``{"capture": d}`` (``d+`` is exactly ``d``), ``{"caged": c}`` (the part cannot escape at
+    opening ``c``, that is ``c < d+``) or ``{"converges": c}`` (squeezing from opening ``c``
+    ends in this grasp: ``c`` below the convergence opening); stretching claims
+    ``{"release": d}`` (``d-`` is exactly ``d``) or ``{"held": c}`` (held at least ``c``
+    apart the fingers cannot let the part go: ``c > d-``)."""
+    keys = QUESTIONS["squeezing"] + QUESTIONS["stretching"]
+    asked = [key for key in keys if raw.get(key) is not None]
     if not asked:
         return None
     if len(asked) > 1:
-        raise InputError(f"{where}: give at most one of 'capture', 'caged' and 'converges'")
-    value = exact(raw[asked[0]], f"{where}: {asked[0]}")
+        raise InputError(f"{where}: give at most one of {', '.join(map(repr, keys))}")
+    (key,) = asked
+    if key not in QUESTIONS[kind]:
+        other = "stretching" if kind == "squeezing" else "squeezing"
+        raise InputError(f"{where}: {key!r} asks about a {other} grasp, not a {kind} one")
+    value = exact(raw[key], f"{where}: {key}")
     if value < 0:
-        raise InputError(f"{where}: '{asked[0]}' must not be negative")
-    return {asked[0]: value}
+        raise InputError(f"{where}: {key!r} must not be negative")
+    return {key: value}
 
 
 def opening_text(squared: Fraction) -> str:
@@ -228,10 +241,18 @@ def opening_text(squared: Fraction) -> str:
 
 
 def judge(question: dict[str, Fraction], witness: dict[str, Any]) -> list[str]:
-    """Why the cage question fails on the witness's ``d+`` (empty when it holds)."""
+    """Why the question fails on the cage witness's ``d+`` or the release witness's ``d-``
+    (empty when it holds)."""
     d2 = Fraction(witness["d2"])
     ((key, value),) = question.items()
     plus = opening_text(d2)
+    if key == "release" and value * value != d2:
+        return [f"the release opening d- is {plus}, not {format_rational(value)}"]
+    if key == "held" and value * value <= d2:
+        return [
+            f"not held at {format_rational(value)}: the fingers can let the part go at "
+            f"d- = {plus} (opening^2 = {format_rational(value * value)} <= {format_rational(d2)})"
+        ]
     if key == "capture" and value * value != d2:
         return [f"the capture opening d+ is {plus}, not {format_rational(value)}"]
     if key == "caged" and value * value >= d2:

@@ -60,6 +60,7 @@ from exactcap.certificates.cages import CageWitnesses, judge
 from exactcap.certificates.claims import TYPES as _TYPES
 from exactcap.certificates.claims import parse_claims
 from exactcap.certificates.discs import DiscClaims
+from exactcap.certificates.release import ReleaseWitnesses
 from exactcap.errors import InputError
 from exactcap.geometry.polygon import Orientation, Polygon
 
@@ -187,6 +188,7 @@ def _witnesses(
     claim: dict[str, Any],
     features: list[tuple[str, int]],
     cages: CageWitnesses | None = None,
+    releases: ReleaseWitnesses | None = None,
 ) -> dict[str, Any]:
     """Every deciding expression of the claim, exactly, and the verdict's checks."""
     g, n = geometry, geometry.n
@@ -286,13 +288,22 @@ def _witnesses(
     elif claim.get("opening") is not None and not checks:
         checks.append("an opening range needs a squeezing grasp of type 1 or 2")
     cage_grasp = equilibrium and squeezing and actual_type in (1, 2) and claim["radius"] == 0
+    release_grasp = equilibrium and not squeezing and actual_type == 1 and claim["radius"] == 0
     if cages is not None and cage_grasp:
         question = claim.get("question") or {}
         witnesses["cage"] = cages.witness(features, convergence="converges" in question)
         if claim.get("question") is not None:
             checks += judge(claim["question"], witnesses["cage"])
+    elif releases is not None and release_grasp:
+        witnesses["release"] = releases.witness(features)
+        if claim.get("question") is not None:
+            checks += judge(claim["question"], witnesses["release"])
     elif claim.get("question") is not None and not checks:
-        checks.append("a cage needs an immobilizing squeezing point-finger grasp of type 1 or 2")
+        checks.append(
+            "a cage needs an immobilizing squeezing point-finger grasp of type 1 or 2"
+            if squeezing
+            else "a release needs an immobilizing stretching point-finger grasp of type 1"
+        )
     witnesses["failures"] = checks
     return witnesses
 
@@ -401,8 +412,16 @@ def certify(
     geometry = _Geometry(polygon)
     asking = [c["index"] for c in claims if c.get("question") is not None]
     if asking and not cages:
-        raise InputError(f"grasp {asking[0]}: 'capture', 'caged' and 'converges' need --global")
+        raise InputError(
+            f"grasp {asking[0]}: 'capture', 'caged', 'converges', 'release' and 'held' need "
+            "--global"
+        )
     cage_witnesses = CageWitnesses(polygon) if cages else None
+    releases = (
+        ReleaseWitnesses(polygon.ring, cage_witnesses.cover.triangulation)
+        if cage_witnesses
+        else None
+    )
     tol2 = (
         tolerance**2 if tolerance is not None else Fraction(1, 10**18) * _bbox_diagonal2(geometry.v)
     )
@@ -459,7 +478,7 @@ def certify(
             if sorted(kind for kind, _ in features) == ["edge", "vertex"]:
                 features = sorted(features, key=lambda f: f[0] != "vertex")  # vertex first
             entry["features"] = [{kind: index} for kind, index in features]
-            witnesses = _witnesses(geometry, claim, features, cage_witnesses)
+            witnesses = _witnesses(geometry, claim, features, cage_witnesses, releases)
             if claim.get("fingers") is not None:
                 failures += _finger_positions(geometry, claim, features, witnesses, tol2)
             failures += witnesses.pop("failures")

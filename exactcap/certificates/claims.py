@@ -2,7 +2,8 @@
 
 :func:`parse_claims` turns the parsed JSON into claims for
 :func:`exactcap.certificates.certify.certify`: each with its type, kind, features or exact
-finger coordinates, opening, radius and cage question (``capture`` / ``caged``). Every
+finger coordinates, opening, radius and whole-polygon question (``capture`` / ``caged`` /
+``converges`` of a squeezing grasp, ``release`` / ``held`` of a stretching one). Every
 number is read exactly (JSON numbers as the decimals they spell) and bounded like a
 coordinate. Bad input raises :class:`~exactcap.errors.InputError` naming the claim. O(claims).
 """
@@ -29,7 +30,7 @@ TYPES = {
     5: "convex vertex, concave vertex",
     6: "convex vertex, convex vertex",
 }
-#: Grasp-list formats read: 1 (point-finger claims) and 2 (adds cage questions).
+#: Grasp-list formats read: 1 (point-finger claims) and 2 (adds whole-polygon questions).
 FORMATS = (1, 2)
 
 
@@ -74,7 +75,7 @@ def parse_claims(document: Any) -> tuple[list[dict[str, Any]], Fraction | None]:
             raise InputError(f"{where}: a claimed grasp is a JSON object")
         allowed = {"id", "type", "kind", "features", "fingers", "opening", "radius"}
         if form == 2:
-            allowed |= {"capture", "caged", "converges"}  # format 2: cage questions
+            allowed |= {"capture", "caged", "converges", "release", "held"}  # format 2
         extra = sorted(set(raw) - allowed)
         if extra:
             raise InputError(f"{where}: unknown key {extra[0]!r}")
@@ -112,6 +113,6 @@ def parse_claims(document: Any) -> tuple[list[dict[str, Any]], Fraction | None]:
                 raise InputError(f"{where}: 'opening' is [lo, hi]")
             claim["opening"] = (_exact(opening[0], where), _exact(opening[1], where))
         claim["radius"] = _exact(raw.get("radius", default_radius), where)
-        claim["question"] = parse_question(raw, where, _exact)
+        claim["question"] = parse_question(raw, where, _exact, kind)
         claims.append(claim)
     return claims, tolerance

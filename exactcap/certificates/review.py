@@ -4,8 +4,8 @@
 polygon with every claim drawn (fingers, at their radius for disc fingers; the opening
 between them; for a cage, the escape chain's bottleneck link: the edge crossed and the other
 finger's triangle), each claim's verdict and reasons in words with the exact values behind
-them (``|mn|``, ``D*``, ``d+``), the certificate's SHA-256 and the command that re-verifies
-it. No script, no external resource: inline SVG and CSS only.
+them (``|mn|``, ``D*``, ``d+``, ``d-``), the certificate's SHA-256 and the command that
+re-verifies it. No script, no external resource: inline SVG and CSS only.
 
 Floats appear only as drawing coordinates (rounded to 4 decimals, deterministic); every
 number a reviewer reads is the certificate's exact one. Cost: O(n + size of the witnesses).
@@ -177,8 +177,18 @@ def _words(entry: dict[str, Any]) -> list[str]:
             f"Squeezing ends in this grasp from any opening below {_root(meeting['d2'])}, where "
             f"its basin meets another ({len(meeting['meet'])} links)."
         )
+    release = witnesses.get("release")
+    if release:
+        lines.append(
+            "Whole polygon: held apart at any opening above "
+            f"d- = {_root(release['d2'])}, the fingers cannot let the part go (a class of "
+            f"{len(release['component'])} vertex pairs, {len(release['leaving'])} links leaving "
+            f"it, none above d-^2 = {release['d2']}); at d- they can, along "
+            f"{len(release['escape'])} links to the box."
+        )
     for key, value in entry.get("question", {}).items():
-        asked = {"capture": "capture opening d+ =", "caged": "caged at"}.get(key, "converges from")
+        asked = {"capture": "capture opening d+ =", "caged": "caged at", "release":
+                 "release opening d- =", "held": "held at"}.get(key, "converges from")  # fmt: skip
         lines.append(f"Question: {asked} {value}.")
     if entry["verdict"] == "holds":
         lines.append("Verdict: the claim holds; every fact above is re-checked by the verifier.")

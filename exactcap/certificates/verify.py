@@ -308,6 +308,11 @@ class FreeSpace:
             raise VerificationError(
                 "free space: the triangles do not tile the box minus the polygon"
             )
+        self.at, self.box = at, set(box)
+        self.near: dict[int, list[int]] = {v: [] for v in range(len(p))}
+        for u, v in sorted(self.owners):
+            self.near[u].append(v)
+            self.near[v].append(u)
 
     def level(self, edge: Sequence[int], t: int) -> Fraction:
         """The least squared distance between a triangulation edge and triangle ``t``: zero
@@ -326,6 +331,18 @@ class FreeSpace:
             raise VerificationError(f"cage: triangles {list(moved)} share no edge")
         d2 = text(self.level(across, fixed))
         return {"moved": list(moved), "fixed": fixed, "across": across, "d2": d2}
+
+    def step(self, moved: Sequence[int], fixed: int) -> dict[str, Any]:
+        """The record of the vertex link sliding a finger along edge ``moved`` while the
+        other waits at vertex ``fixed`` (``release.py``): its level, ``fixed`` to the edge."""
+        if tuple(sorted(moved)) not in self.owners or type(fixed) is not int:
+            raise VerificationError(f"release: {list(moved)} is not a triangulation edge")
+        d2 = text(segment2(self.p[fixed], self.p[moved[0]], self.p[moved[1]]))
+        return {"moved": list(moved), "fixed": fixed, "d2": d2}
+
+    def value(self, node: Sequence[int]) -> Fraction:
+        gap = (self.p[node[0]][0] - self.p[node[1]][0], self.p[node[0]][1] - self.p[node[1]][1])
+        return dot(gap, gap)
 
     def holds(self, t: int, x: Point) -> bool:
         a, b, c = (self.p[v] for v in self.t[t])
@@ -440,6 +457,57 @@ def single_basin(
         for p in component:
             if find(p) == mine and before[p] != before[piece] and lows[p] < value:
                 raise VerificationError(f"{where}: another basin joins at {text(value)} < d2")
+
+
+def check_release(
+    space: FreeSpace, where: str, features: list[Feature], release: dict[str, Any]
+) -> Fraction:
+    """Re-check a release witness (``exactcap/certificates/release.py``); returns ``d-^2``.
+    ``K`` holds the grasp's node, has no node on the box, every node joined to the grasp's by
+    links ``> d2`` and every other link out of it (enumerated here) recorded and ``<= d2``;
+    the chain's links are ``>= d2`` and it ends on the box (``proofs/release_certificate.py``)."""
+    d2, node = q(release["d2"]), sorted(space.at[i] for _, i in features)
+    expect(f"{where} node", release["node"], node)
+    component = {tuple(pair) for pair in release["component"]}
+    for pair in component:
+        if not (len(pair) == 2 and all(type(v) is int and v in space.near for v in pair)):
+            raise VerificationError(f"{where}: {list(pair)} is not a pair of vertices")
+        if pair[0] >= pair[1] or space.box & set(pair) or space.value(pair) <= d2:
+            raise VerificationError(f"{where}: node {list(pair)} unsorted, on the box or <= d2")
+    if tuple(node) not in component:
+        raise VerificationError(f"{where}: the grasp's node is not in the component")
+    leaving: list[dict[str, Any]] = []
+    joined: dict[Any, list[Any]] = {pair: [] for pair in component}
+    for a, b in sorted(component):
+        for moving, fixed in ((a, b), (b, a)):
+            for other in space.near[moving]:
+                record, to = space.step((moving, other), fixed), tuple(sorted((other, fixed)))
+                if to not in component:
+                    leaving.append(record)
+                elif q(record["d2"]) > d2:
+                    joined[(a, b)].append(to)
+    leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
+    expect(f"{where} leaving", release["leaving"], leaving)
+    if any(q(record["d2"]) > d2 for record in leaving):
+        raise VerificationError(f"{where}: a link leaves the component above d2")
+    reached, queue = {tuple(node)}, [tuple(node)]
+    while queue:
+        for to in joined[queue.pop()]:  # the nodes joined to the grasp's above d2
+            if to not in reached:
+                reached.add(to)
+                queue.append(to)
+    if reached != component:
+        raise VerificationError(f"{where}: the component is not joined above d2")
+    at = node
+    for number, step in enumerate(release["escape"]):
+        moved, fixed = step["moved"], step["fixed"]
+        expect(f"{where} escape[{number}]", step, space.step(moved, fixed))
+        if sorted((moved[0], fixed)) != at or q(step["d2"]) < d2:
+            raise VerificationError(f"{where} escape[{number}]: not from the last node, or < d2")
+        at = sorted((moved[1], fixed))
+    if not space.box & set(at) or space.value(at) < d2:
+        raise VerificationError(f"{where}: the escape does not reach the box")
+    return d2
 
 
 def segment2(point: Point, a: Point, b: Point) -> Fraction:
@@ -884,7 +952,17 @@ def check_claim(
                     failures.append(f"not {key} at {value}")
         elif "cage" in witnesses:
             raise VerificationError(f"{where}: a cage witness is recorded for a grasp with none")
-    if "question" in claim and not (features and "cage" in claim["witnesses"]):
+        if space is not None and equilibrium and kind == "stretching" and grasp_type == 1:
+            r2 = check_release(space, f"{where} release", features, witnesses["release"])
+            for key, value in claim.get("question", {}).items():
+                asked = q(value)
+                if key not in ("release", "held") or asked < 0:
+                    raise VerificationError(f"{where}: bad question {key!r}")
+                if not (asked * asked == r2 if key == "release" else asked * asked > r2):
+                    failures.append(f"not {key} at {value}")
+        elif "release" in witnesses:
+            raise VerificationError(f"{where}: a release witness for a grasp with none")
+    if "question" in claim and not (features and ({"cage", "release"} & set(claim["witnesses"]))):
         failures.append("a cage question without a cage witness")
     expect(
         f"{where} verdict", claim["verdict"], "fails" if failures or claim["reasons"] else "holds"

@@ -83,7 +83,8 @@ def test_questions_need_global(tmp_path: Path, capsys: pytest.CaptureFixture[str
     out = tmp_path / "c.json"
     code = main(["certify", "examples/notched-rectangle.json", str(CAGE_CLAIMS), "-o", str(out)])
     assert code == 2 and not out.exists()
-    assert "grasp 0: 'capture', 'caged' and 'converges' need --global" in capsys.readouterr().err
+    message = "grasp 0: 'capture', 'caged', 'converges', 'release' and 'held' need --global"
+    assert message in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
