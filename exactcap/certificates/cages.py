@@ -25,27 +25,36 @@ breadth-first path under the links up to ``d+``, both read from the cover's exac
 values (frame units, converted to the user's); :mod:`exactcap.certificates.verify`
 recomputes every level in the user's coordinates on its own.
 
-Cost: O(L) for the L links of the cover (``L ~ m^2`` for ``m = n + 6`` triangles) per claim,
-after the cover's O(n^2 log n); the witness holds O(|K|) pieces and links.
+Cost: one sweep for all the claims' grasps (:meth:`CageWitnesses.prepare`), then O(L) per
+claim for the L links of the cover (``L ~ m^2`` for ``m = n + 6`` triangles), after the
+cover's O(n^2 log n); the witness holds O(|K|) pieces and links.
 """
 
 from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
 from exactcap.arithmetic.rationals import format_rational
-from exactcap.cages.capture import FreeSpaceCover, GraspSink, grasp_sinks, sweep_cover
+from exactcap.cages.capture import (
+    FreeSpaceCover,
+    GlobalOpenings,
+    GraspSink,
+    grasp_sinks,
+    sweep_cover,
+)
 from exactcap.cages.merge_tree import Ratio
 from exactcap.errors import InputError, InvariantError
 from exactcap.geometry.polygon import Polygon
 
-__all__ = ["QUESTIONS", "CageWitnesses", "judge", "parse_question"]
+__all__ = ["QUESTIONS", "CageWitnesses", "Step", "chain", "judge", "parse_question", "reach"]
 
 Feature = tuple[str, int]
+#: A link at a node: its id, the node it leads to and its record.
+Step = tuple[int, int, dict[str, Any]]
 
 
 class CageWitnesses:
@@ -62,6 +71,7 @@ class CageWitnesses:
         for link, (a, b) in enumerate(ends):
             self._adjacent[a].append(link)
             self._adjacent[b].append(link)
+        self._openings: dict[int, GlobalOpenings] = {}
 
     def free_space(self) -> dict[str, Any]:
         """The triangulation in the user's coordinates; ``polygon_vertices[i]`` is the
@@ -111,6 +121,18 @@ class CageWitnesses:
         }
         return end, record
 
+    def prepare(self, claims: Sequence[Sequence[Feature]]) -> None:
+        """One sweep for the grasps of all ``claims`` not swept yet (each piece once: a strict
+        local minimum is its piece's only one). O(L log L)."""
+        sinks: dict[int, GraspSink] = {}
+        for features in claims:
+            sink = self._sink(features)
+            sinks.setdefault(self.cover.sink_piece(sink), sink)
+        fresh = sorted(set(sinks) - set(self._openings))
+        if fresh:
+            openings = sweep_cover(self.ring, self.cover, [sinks[p] for p in fresh])
+            self._openings.update(zip(fresh, openings, strict=True))
+
     def witness(self, features: Sequence[Feature], convergence: bool = False) -> dict[str, Any]:
         """The cage witness of a vertex-vertex or vertex-edge grasp (user indices, vertex
         first) that is an immobilizing squeezing grasp (the caller has checked); with
@@ -118,7 +140,9 @@ class CageWitnesses:
         cover, m = self.cover, self.cover.size
         sink = self._sink(features)
         start = cover.sink_piece(sink)
-        (opening,) = sweep_cover(self.ring, cover, [sink])
+        if start not in self._openings:
+            self.prepare([features])
+        opening = self._openings[start]
         out = {
             "piece": _pair(start, m),
             "fingers": [
@@ -142,13 +166,13 @@ class CageWitnesses:
             num, den = cover.link_values[link]
             return num < frame_d2 * den if strict else num <= frame_d2 * den
 
-        component = self._reach(start, lambda link: below(link, True))
-        leaving = []
-        for piece in sorted(component):
-            for link in self._adjacent[piece]:
-                end, record = self._link(link, piece)
-                if end not in component:
-                    leaving.append(record)
+        component = reach(start, self._steps, lambda link: below(link, True))
+        leaving = [
+            record
+            for piece in sorted(component)
+            for _, end, record in self._steps(piece)
+            if end not in component
+        ]
         leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
         values = cover.node_values
 
@@ -160,42 +184,54 @@ class CageWitnesses:
             "d2": format_rational(d2),
             "component": [_pair(p, m) for p in sorted(component)],
             "leaving": leaving,
-            ("escape" if capture else "meet"): self._chain(
-                start, lambda link: below(link, False), target
+            ("escape" if capture else "meet"): chain(
+                start, self._steps, lambda link: below(link, False), target
             ),
         }
 
-    def _reach(self, start: int, usable: Any) -> set[int]:
-        seen = {start}
-        queue = deque([start])
-        while queue:
-            piece = queue.popleft()
-            for link in self._adjacent[piece]:
-                end, _ = self._link(link, piece)
-                if end not in seen and usable(link):
-                    seen.add(end)
-                    queue.append(end)
-        return seen
+    def _steps(self, piece: int) -> Iterator[Step]:
+        """The links at ``piece`` in id order, each with the piece it leads to and its record."""
+        for link in sorted(self._adjacent[piece]):
+            yield (link, *self._link(link, piece))
 
-    def _chain(self, start: int, usable: Any, target: Any) -> list[dict[str, Any]]:
-        """A shortest chain of usable links from ``start`` to a target piece."""
-        parent: dict[int, tuple[int, dict[str, Any]] | None] = {start: None}
-        queue = deque([start])
-        while queue:
-            piece = queue.popleft()
-            if target(piece):
-                chain = []
-                while parent[piece] is not None:
-                    previous, record = parent[piece]  # type: ignore[misc]
-                    chain.append(record)
-                    piece = previous
-                return chain[::-1]
-            for link in sorted(self._adjacent[piece]):
-                end, record = self._link(link, piece)
-                if end not in parent and usable(link):
-                    parent[end] = (piece, record)
-                    queue.append(end)
-        raise InvariantError("the sweep's level admits no chain to its target")
+
+def reach(
+    start: int, steps: Callable[[int], Iterator[Step]], usable: Callable[[int], bool]
+) -> set[int]:
+    """The nodes reached from ``start`` by usable links (breadth first). O(links seen)."""
+    seen = {start}
+    queue = deque([start])
+    while queue:
+        for link, end, _ in steps(queue.popleft()):
+            if end not in seen and usable(link):
+                seen.add(end)
+                queue.append(end)
+    return seen
+
+
+def chain(
+    start: int,
+    steps: Callable[[int], Iterator[Step]],
+    usable: Callable[[int], bool],
+    target: Callable[[int], bool],
+) -> list[dict[str, Any]]:
+    """The records of a shortest chain of usable links from ``start`` to a target node (the
+    first found breadth first, links in id order). O(links seen)."""
+    parent: dict[int, tuple[int, dict[str, Any]] | None] = {start: None}
+    queue = deque([start])
+    while queue:
+        node = queue.popleft()
+        if target(node):
+            records = []
+            while (came := parent[node]) is not None:
+                node, record = came
+                records.append(record)
+            return records[::-1]
+        for link, end, record in steps(node):
+            if end not in parent and usable(link):
+                parent[end] = (node, record)
+                queue.append(end)
+    raise InvariantError("the sweep's level admits no chain to its target")
 
 
 def _pair(piece: int, m: int) -> list[int]:

@@ -39,7 +39,10 @@ within ``tol`` of the claimed grasp's exact finger point (the foot). Every match
 
 With ``--global`` the certificate also records the free space and, per immobilizing squeezing
 point-finger claim, a cage witness of its capture opening ``d+``; a claim may ask
-``"capture": d`` (``d+ = d``) or ``"caged": c`` (``c < d+``): :mod:`exactcap.certificates.cages`.
+``"capture": d`` (``d+ = d``), ``"caged": c`` (``c < d+``) or ``"converges": c``:
+:mod:`exactcap.certificates.cages`. Per immobilizing stretching point-finger claim it records
+a release witness of its release opening ``d-``; a claim may ask ``"release": d`` (``d- = d``)
+or ``"held": c`` (``c > d-``): :mod:`exactcap.certificates.release`.
 
 Claims with ``radius > 0`` are disc-finger claims: :mod:`exactcap.certificates.discs`.
 
@@ -187,10 +190,10 @@ def _witnesses(
     geometry: _Geometry,
     claim: dict[str, Any],
     features: list[tuple[str, int]],
-    cages: CageWitnesses | None = None,
-    releases: ReleaseWitnesses | None = None,
 ) -> dict[str, Any]:
-    """Every deciding expression of the claim, exactly, and the verdict's checks."""
+    """Every deciding expression of the claim, exactly, and the verdict's checks; under
+    ``"global"``, which whole-polygon witness the claim takes (``"cage"`` or ``"release"``,
+    attached by :func:`_global_witnesses` once every claim is read)."""
     g, n = geometry, geometry.n
     kinds = sorted(f[0] for f in features)
     squeezing = claim["kind"] == "squeezing"
@@ -289,15 +292,8 @@ def _witnesses(
         checks.append("an opening range needs a squeezing grasp of type 1 or 2")
     cage_grasp = equilibrium and squeezing and actual_type in (1, 2) and claim["radius"] == 0
     release_grasp = equilibrium and not squeezing and actual_type == 1 and claim["radius"] == 0
-    if cages is not None and cage_grasp:
-        question = claim.get("question") or {}
-        witnesses["cage"] = cages.witness(features, convergence="converges" in question)
-        if claim.get("question") is not None:
-            checks += judge(claim["question"], witnesses["cage"])
-    elif releases is not None and release_grasp:
-        witnesses["release"] = releases.witness(features)
-        if claim.get("question") is not None:
-            checks += judge(claim["question"], witnesses["release"])
+    if cage_grasp or release_grasp:
+        witnesses["global"] = "cage" if cage_grasp else "release"
     elif claim.get("question") is not None and not checks:
         checks.append(
             "a cage needs an immobilizing squeezing point-finger grasp of type 1 or 2"
@@ -404,9 +400,10 @@ def certify(
 ) -> dict[str, Any]:
     """The certificate of ``claims`` (from :func:`parse_claims`) on ``polygon``.
 
-    ``cages`` (``--global``) adds the free space and a cage witness to every immobilizing
-    squeezing point-finger claim (:mod:`exactcap.certificates.cages`); a claim asking
-    ``capture`` or ``caged`` needs it."""
+    ``cages`` (``--global``) adds the free space, a cage witness to every immobilizing
+    squeezing point-finger claim (:mod:`exactcap.certificates.cages`) and a release witness to
+    every immobilizing stretching one (:mod:`exactcap.certificates.release`); a claim asking a
+    whole-polygon question needs it."""
     if polygon.merged_vertices:
         raise InputError("certificates need the polygon as given: do not merge collinear vertices")
     geometry = _Geometry(polygon)
@@ -417,11 +414,7 @@ def certify(
             "--global"
         )
     cage_witnesses = CageWitnesses(polygon) if cages else None
-    releases = (
-        ReleaseWitnesses(polygon.ring, cage_witnesses.cover.triangulation)
-        if cage_witnesses
-        else None
-    )
+    pending: list[tuple[str, dict[str, Any], dict[str, Any], list[tuple[str, int]]]] = []
     tol2 = (
         tolerance**2 if tolerance is not None else Fraction(1, 10**18) * _bbox_diagonal2(geometry.v)
     )
@@ -478,14 +471,19 @@ def certify(
             if sorted(kind for kind, _ in features) == ["edge", "vertex"]:
                 features = sorted(features, key=lambda f: f[0] != "vertex")  # vertex first
             entry["features"] = [{kind: index} for kind, index in features]
-            witnesses = _witnesses(geometry, claim, features, cage_witnesses, releases)
+            witnesses = _witnesses(geometry, claim, features)
             if claim.get("fingers") is not None:
                 failures += _finger_positions(geometry, claim, features, witnesses, tol2)
             failures += witnesses.pop("failures")
+            whole = witnesses.pop("global", None)
+            if whole is not None and cages:
+                pending.append((whole, entry, claim, features))
             entry["witnesses"] = witnesses
         entry["verdict"] = "fails" if failures else "holds"
         entry["reasons"] = failures
         entries.append(entry)
+    if cage_witnesses is not None:
+        _global_witnesses(cage_witnesses, pending)
     certificate: dict[str, Any] = {
         "certificate": "exactcap grasp certificate",
         "format": FORMAT,
@@ -510,6 +508,28 @@ def certify(
     }
     certificate["certificate_sha256"] = content_hash(certificate)
     return certificate
+
+
+def _global_witnesses(
+    cages: CageWitnesses,
+    pending: list[tuple[str, dict[str, Any], dict[str, Any], list[tuple[str, int]]]],
+) -> None:
+    """Attach each pending claim's cage or release witness and judge its question on it:
+    one capture sweep for all the cage claims, one release sweep for all the release claims
+    (the witnesses, hence the certificate's bytes, are those of one sweep per claim)."""
+    releases = ReleaseWitnesses(cages.ring, cages.cover.triangulation)
+    cages.prepare([features for whole, _, _, features in pending if whole == "cage"])
+    releases.prepare([features for whole, _, _, features in pending if whole == "release"])
+    for whole, entry, claim, features in pending:
+        question = claim.get("question")
+        if whole == "cage":
+            witness = cages.witness(features, convergence="converges" in (question or {}))
+        else:
+            witness = releases.witness(features)
+        entry["witnesses"][whole] = witness
+        if question is not None:
+            entry["reasons"] += judge(question, witness)
+            entry["verdict"] = "fails" if entry["reasons"] else "holds"
 
 
 def _finger_positions(

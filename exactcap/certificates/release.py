@@ -32,8 +32,7 @@ links of ``V ~ n`` triangulation vertices; then O(|K| V) per witness.
 from __future__ import annotations
 
 import functools
-from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -41,6 +40,7 @@ from exactcap.arithmetic.rationals import format_rational
 from exactcap.cages.free_space import Triangulation
 from exactcap.cages.merge_tree import sweep_merges
 from exactcap.cages.release import StretchingSink, VertexPairCover
+from exactcap.certificates.cages import Step, chain, reach
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Ring
 
@@ -71,6 +71,14 @@ class ReleaseWitnesses:
             adjacent[a].append(link)
             adjacent[b].append(link)
         return adjacent
+
+    @functools.cached_property
+    def _box(self) -> set[int]:
+        """The triangulation's vertices on the box."""
+        tri = self.triangulation
+        x_lo, x_hi, y_lo, y_hi = min(tri.xs), max(tri.xs), min(tri.ys), max(tri.ys)
+        return {v for v, (x, y) in enumerate(zip(tri.xs, tri.ys, strict=True))
+                if x in (x_lo, x_hi) or y in (y_lo, y_hi)}  # fmt: skip
 
     def _node(self, features: Sequence[Feature]) -> int:
         """The grasp's node, checked to be a strict local maximum (the caller has checked
@@ -108,30 +116,35 @@ class ReleaseWitnesses:
             num, den = values[link]
             return num > frame_d2 * den if strict else num >= frame_d2 * den
 
-        component = self._reach(start, lambda link: above(link, True))
-        if self.cover.root in component:
+        component = reach(start, self._steps, lambda link: above(link, True))
+        size, box = self.cover.size, self._box
+
+        def on_box(node: int) -> bool:
+            return not box.isdisjoint(divmod(node, size))
+
+        if any(on_box(node) for node in component):
             raise InvariantError("the release sweep's level leaves the grasp's class at the box")
-        leaving = []
-        for node in sorted(component):
-            for link in self._adjacent[node]:
-                end, record = self._link(link, node)
-                if end not in component:
-                    leaving.append(record)
+        leaving = [
+            record
+            for node in sorted(component)
+            for _, end, record in self._steps(node)
+            if end not in component
+        ]
         leaving.sort(key=lambda record: (record["moved"], record["fixed"]))
         return {
             "d2": format_rational(d2),
             "node": self._pair(start),
             "component": [self._pair(node) for node in sorted(component)],
             "leaving": leaving,
-            "escape": self._chain(start, lambda link: above(link, False)),
+            "escape": chain(start, self._steps, lambda link: above(link, False), on_box),
         }
 
     def _pair(self, node: int) -> list[int]:
         return list(divmod(node, self.cover.size))
 
     def _link(self, link: int, start: int) -> tuple[int, dict[str, Any]]:
-        """The node a vertex link leads to from ``start``, and its record (``None`` for a
-        link to the root)."""
+        """The node a link leads to from ``start``, and its record (empty for a link to the
+        root)."""
         size = self.cover.size
         a, b = self.cover.link_ends[link]
         end = b if a == start else a
@@ -149,36 +162,10 @@ class ReleaseWitnesses:
         value = self.ring.frame.squared_length(Fraction(*self.cover.link_values[link]))
         return end, {"moved": moved, "fixed": fixed, "d2": format_rational(value)}
 
-    def _reach(self, start: int, usable: Callable[[int], bool]) -> set[int]:
-        seen = {start}
-        queue = deque([start])
-        while queue:
-            node = queue.popleft()
-            for link in self._adjacent[node]:
-                end, _ = self._link(link, node)
-                if end not in seen and usable(link):
-                    seen.add(end)
-                    queue.append(end)
-        return seen
-
-    def _chain(self, start: int, usable: Callable[[int], bool]) -> list[dict[str, Any]]:
-        """A shortest chain of usable vertex links from ``start`` to a node with a vertex on
-        the box (the root's neighbours; the root link itself is left implicit)."""
-        tri, size = self.cover.triangulation, self.cover.size
-        parent: dict[int, tuple[int, dict[str, Any]] | None] = {start: None}
-        queue = deque([start])
-        while queue:
-            node = queue.popleft()
-            if any(tri.on_box(v) for v in divmod(node, size)):
-                chain = []
-                while parent[node] is not None:
-                    previous, record = parent[node]  # type: ignore[misc]
-                    chain.append(record)
-                    node = previous
-                return chain[::-1]
-            for link in sorted(self._adjacent[node]):
-                end, record = self._link(link, node)
-                if end not in parent and end != self.cover.root and usable(link):
-                    parent[end] = (node, record)
-                    queue.append(end)
-        raise InvariantError("the release sweep's level admits no chain to the box")
+    def _steps(self, node: int) -> Iterator[Step]:
+        """The vertex links at ``node`` in id order, each with the node it leads to and its
+        record; the links to the root are left out (a chain ends at the root's neighbours)."""
+        for link in sorted(self._adjacent[node]):
+            end, record = self._link(link, node)
+            if end != self.cover.root:
+                yield link, end, record
