@@ -47,7 +47,7 @@ FACADES = {"__init__", "analysis", "fuzz", "strategies", "verify"}
 MAX_MODULE_LINES = 600
 #: The one exception: the certificate verifier stays ONE standard-library-only module a
 #: reviewer reads whole (point, disc and cage witnesses; its own square-root arithmetic).
-LONGER_MODULES = {"exactcap/certificates/verify.py": 1060}
+LONGER_MODULES = {"exactcap/certificates/verify.py": 1065}
 MAX_CLASS_LINES = 150
 
 

@@ -8,7 +8,7 @@ certificate's documentation, ``exactcap/certificates/certify.py``), which tests 
 type needs, the capturing interval of paper IV-B and the claim's verdict. Any recorded
 number, index or verdict that differs from the recomputation is reported by name.
 
-Format 2 adds two kinds of witness, both recomputed here from the polygon alone:
+Format 2 adds three kinds of witness, all recomputed here from the polygon alone:
 
 * cages (``certify --global``, ``exactcap/certificates/cages.py``): the free-space
   triangulation is re-checked to tile the box minus the polygon (:class:`FreeSpace`), every
@@ -16,13 +16,18 @@ Format 2 adds two kinds of witness, both recomputed here from the polygon alone:
   exactly (:func:`check_cage`); ``proofs/cage_certificate.py`` says why that proves ``d+``;
 * disc fingers (``exactcap/certificates/discs.py``): offset vertices, the grown pieces at
   them (re-checked at distance ``>= r`` from every edge), cones and the IV-B candidates in
-  this module's own square-root arithmetic (:class:`Root`: signs by integer squaring).
+  this module's own square-root arithmetic (:class:`Root`: signs by integer squaring);
+* releases (``exactcap/certificates/release.py``): on the same triangulation, the class of
+  vertex pairs holding a stretching grasp, every link out of it (enumerated here) and a
+  chain to the box, every level recomputed (:func:`check_release`; why that proves ``d-``:
+  ``proofs/release_certificate.py``); older certificates, asking no question, have none.
 
 Usage: ``python -m exactcap.verify CERT.json`` (or ``exactcap verify CERT.json``); exit
 status 0 when the certificate verifies, 1 when it does not, 2 when it cannot be read.
 Cost: O(n^2) for the simplicity check of an n-gon, O(n) per point claim, O(n) surd
 operations per disc claim (each sign exponential in the number of distinct radicands, at
-most four), O(|K| m) per cage witness for a component of |K| pieces and m triangles.
+most four), O(|K| m) per cage witness for a component of |K| pieces and m triangles, O(|K| m)
+per release witness for a class of |K| vertex pairs.
 """
 
 from __future__ import annotations
@@ -470,9 +475,8 @@ def check_release(
     expect(f"{where} node", release["node"], node)
     component = {tuple(pair) for pair in release["component"]}
     for pair in component:
-        if not (len(pair) == 2 and all(type(v) is int and v in space.near for v in pair)):
-            raise VerificationError(f"{where}: {list(pair)} is not a pair of vertices")
-        if pair[0] >= pair[1] or space.box & set(pair) or space.value(pair) <= d2:
+        valid = len(pair) == 2 and all(type(v) is int and v in space.near for v in pair)
+        if not valid or pair[0] >= pair[1] or space.box & set(pair) or space.value(pair) <= d2:
             raise VerificationError(f"{where}: node {list(pair)} unsorted, on the box or <= d2")
     if tuple(node) not in component:
         raise VerificationError(f"{where}: the grasp's node is not in the component")
@@ -491,11 +495,10 @@ def check_release(
     if any(q(record["d2"]) > d2 for record in leaving):
         raise VerificationError(f"{where}: a link leaves the component above d2")
     reached, queue = {tuple(node)}, [tuple(node)]
-    while queue:
-        for to in joined[queue.pop()]:  # the nodes joined to the grasp's above d2
-            if to not in reached:
-                reached.add(to)
-                queue.append(to)
+    while queue:  # the nodes joined to the grasp's above d2
+        fresh = set(joined[queue.pop()]) - reached
+        reached |= fresh
+        queue += fresh
     if reached != component:
         raise VerificationError(f"{where}: the component is not joined above d2")
     at = node
@@ -952,7 +955,8 @@ def check_claim(
                     failures.append(f"not {key} at {value}")
         elif "cage" in witnesses:
             raise VerificationError(f"{where}: a cage witness is recorded for a grasp with none")
-        if space is not None and equilibrium and kind == "stretching" and grasp_type == 1:
+        release = equilibrium and kind == "stretching" and grasp_type == 1
+        if space is not None and release and ("release" in witnesses or "question" in claim):
             r2 = check_release(space, f"{where} release", features, witnesses["release"])
             for key, value in claim.get("question", {}).items():
                 asked = q(value)

@@ -224,8 +224,8 @@ def test_verifier_is_independent() -> None:
     # "a few hundred lines at most": 440 since it converts numbers beyond 4300 digits
     # itself, 590 since it re-checks cage witnesses (the free-space tiling, the component,
     # the escape chain), 990 since it re-checks disc claims and convergence with its own square-root
-    # arithmetic, 1060 since it re-checks release witnesses; the README states the count
-    assert len(source.splitlines()) <= 1060
+    # arithmetic, 1065 since it re-checks release witnesses; the README states the count
+    assert len(source.splitlines()) <= 1065
     readme = (ROOT / "README.md").read_text()
     assert f"a single module of {len(source.splitlines())} lines" in readme
 

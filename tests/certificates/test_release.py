@@ -257,3 +257,57 @@ def test_the_review_shows_release_verdicts(tmp_path: Path) -> None:
     assert "none above d-^2 = 10000/109" in page
     assert "Question: held at 957/100." in page
     assert "Verdict: the claim fails: not held at 957/100" in page
+
+
+def test_one_sweep_per_polygon_gives_the_same_bytes(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``certify --global`` sweeps once for all cage claims and once for all release claims
+    (not once per claim), and the certificate is byte for byte the one a sweep per claim
+    gives: 3 squeezing grasps asked twice each (features in both orders) and 5 stretching
+    ones."""
+    import exactcap.cages.capture
+    import exactcap.certificates.release
+    from exactcap.certificates.cages import CageWitnesses
+    from exactcap.certificates.release import ReleaseWitnesses
+
+    vertices = CHAMBERS[0]
+    analysis = analyse(Polygon(vertices))
+    raw = []
+    for grasp in analysis.ranked:
+        features = [{type(f).__name__[:-7].lower(): f.index} for f in grasp.features]
+        raw += [{"type": int(grasp.type), "features": features, "converges": 1},
+                {"type": int(grasp.type), "features": features[::-1], "caged": 2}]  # fmt: skip
+    for row in global_results(analysis).release:
+        raw.append(stretch(*(f.index for f in analysis.grasps[row].features), held=3))
+    assert len(raw) == 11
+    calls = []
+    for module in (exactcap.cages.capture, exactcap.certificates.release):
+        real = module.sweep_merges
+
+        def counted(*args: Any, real: Any = real, **kwargs: Any) -> Any:
+            calls.append(len(args[4]))  # the sinks swept together
+            return real(*args, **kwargs)
+
+        monkeypatch.setattr(module, "sweep_merges", counted)
+    once = json.dumps(cage_certificate(vertices, {"grasps": raw}))
+    assert sorted(calls) == [3, 5]
+    calls.clear()
+    for cls in (CageWitnesses, ReleaseWitnesses):  # only witness()'s own one-grasp sweeps
+
+        def single(self: Any, claims: Any, real: Any = cls.prepare) -> None:
+            if len(claims) == 1:
+                real(self, claims)
+
+        monkeypatch.setattr(cls, "prepare", single)
+    assert json.dumps(cage_certificate(vertices, {"grasps": raw})) == once
+    assert calls == [1] * 8  # each grasp swept alone (its second claim reads the first's)
+
+
+def test_certificates_without_release_witnesses_still_verify() -> None:
+    """A --global certificate written before release witnesses existed (a stretching claim
+    without one, asking nothing) verifies; a claim asking 'held' must carry one."""
+    certificate = cage_certificate(STEEP, {"grasps": [stretch(4, 5), stretch(4, 5, held=17)]})
+    older = copy.deepcopy(certificate)
+    del older["claims"][0]["witnesses"]["release"]
+    assert verify(rehash(older))
+    del older["claims"][1]["witnesses"]["release"]
+    rejected(older, "release")
