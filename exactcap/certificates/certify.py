@@ -438,7 +438,7 @@ def certify(
             disc_claims = disc_claims or DiscClaims(polygon)
             fields, failures = disc_claims.entry(claim, tol2)
             if claim.get("question") is not None:
-                failures.append("a cage question needs point fingers (radius 0)")
+                failures.append("a whole-polygon question needs point fingers (radius 0)")
             entry.update(fields)
             entry["verdict"] = "fails" if failures else "holds"
             entry["reasons"] = failures

@@ -967,7 +967,7 @@ def check_claim(
         elif "release" in witnesses:
             raise VerificationError(f"{where}: a release witness for a grasp with none")
     if "question" in claim and not (features and ({"cage", "release"} & set(claim["witnesses"]))):
-        failures.append("a cage question without a cage witness")
+        failures.append("a question without a cage or release witness")
     expect(
         f"{where} verdict", claim["verdict"], "fails" if failures or claim["reasons"] else "holds"
     )

@@ -47,8 +47,9 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         dest="whole_polygon",
         action="store_true",
         help="certify the whole-polygon capture opening d+ of every immobilizing squeezing "
-        "point-finger claim (free-space triangulation, caged component, escape chain); "
-        "needed by claims with 'capture' or 'caged'",
+        "point-finger claim (free-space triangulation, caged component, escape chain) and "
+        "the release opening d- of every immobilizing stretching one; needed by claims "
+        "asking 'capture', 'caged', 'converges', 'release' or 'held'",
     )
     certify_parser.add_argument(
         "--report",

@@ -131,6 +131,21 @@ def test_bad_release_questions(claim: dict[str, Any], message: str) -> None:
         parse_claims({"grasps": [claim]})
 
 
+def test_the_grasps_schema_ties_questions_to_kinds() -> None:
+    schema = json.loads((SCHEMAS / "grasps.schema.json").read_text())
+    good = [stretch(4, 5, release=16), stretch(4, 5, held="16.5"),
+            {"type": 1, "features": [{"vertex": 2}, {"vertex": 7}], "caged": 6}]  # fmt: skip
+    jsonschema.validate({"format": 2, "grasps": good}, schema)
+    bad = [
+        {"type": 1, "features": [{"vertex": 4}, {"vertex": 5}], "release": 16},  # squeezing
+        stretch(4, 5, caged=16),
+        stretch(4, 5, release=16, held=17),
+    ]
+    for claim in bad:
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate({"format": 2, "grasps": [claim]}, schema)
+
+
 def test_release_questions_need_global_and_a_release_grasp() -> None:
     claims, _ = parse_claims({"grasps": [stretch(4, 5, held=17)]})
     assert claims[0]["question"] == {"held": 17}
