@@ -3,7 +3,8 @@
 ``exactcap certify ... --report review.html`` writes, from the certificate alone: the
 polygon with every claim drawn (fingers, at their radius for disc fingers; the opening
 between them; for a cage, the escape chain's bottleneck link: the edge crossed and the other
-finger's triangle), each claim's verdict and reasons in words with the exact values behind
+finger's triangle; for a release, the edge a finger slides along and its least distance to
+the other finger), each claim's verdict and reasons in words with the exact values behind
 them (``|mn|``, ``D*``, ``d+``, ``d-``), the certificate's SHA-256 and the command that
 re-verifies it. No script, no external resource: inline SVG and CSS only.
 
@@ -114,6 +115,9 @@ def _drawing(certificate: dict[str, Any], entries: list[dict[str, Any]], label: 
         cage = entry.get("witnesses", {}).get("cage")
         if cage and cage["escape"] and len(entries) == 1:
             body += _bottleneck(certificate, cage, canvas)
+        release = entry.get("witnesses", {}).get("release")
+        if release and len(entries) == 1:
+            body += _release_bottleneck(certificate, release, canvas)
         fingers = _fingers(certificate, entry)
         radius = float(Fraction(entry.get("radius", "0"))) * canvas.scale
         if len(fingers) == 2:
@@ -140,6 +144,26 @@ def _bottleneck(certificate: dict[str, Any], cage: dict[str, Any], canvas: _Canv
     return [
         f'<polygon points="{triangle}" fill="#f5c542" fill-opacity="0.5" stroke="#b58900"/>',
         f'<polyline points="{u} {v}" stroke="#b58900" stroke-width="4" fill="none"/>',
+    ]
+
+
+def _release_bottleneck(
+    certificate: dict[str, Any], release: dict[str, Any], canvas: _Canvas
+) -> list[str]:
+    """The escape link at the lowest level: the edge the finger slides along, and the span
+    from the waiting finger to its nearest point there (``d-``)."""
+    points = [(float(Fraction(x)), float(Fraction(y))) for x, y in
+              certificate["free_space"]["vertices"]]  # fmt: skip
+    link = min(release["escape"], key=lambda step: Fraction(step["d2"]))
+    (ax, ay), (bx, by) = (points[i] for i in link["moved"])
+    px, py = points[link["fixed"]]
+    t = ((px - ax) * (bx - ax) + (py - ay) * (by - ay)) / ((bx - ax) ** 2 + (by - ay) ** 2)
+    t = min(1.0, max(0.0, t))
+    near = canvas.point(ax + t * (bx - ax), ay + t * (by - ay))
+    u, v, fixed = canvas.point(ax, ay), canvas.point(bx, by), canvas.point(px, py)
+    return [
+        f'<polyline points="{u} {v}" stroke="#b58900" stroke-width="4" fill="none"/>',
+        f'<polyline points="{fixed} {near}" stroke="#b58900" stroke-width="2" fill="none"/>',
     ]
 
 
@@ -184,7 +208,7 @@ def _words(entry: dict[str, Any]) -> list[str]:
             f"d- = {_root(release['d2'])}, the fingers cannot let the part go (a class of "
             f"{len(release['component'])} vertex pairs, {len(release['leaving'])} links leaving "
             f"it, none above d-^2 = {release['d2']}); at d- they can, along "
-            f"{len(release['escape'])} links to the box."
+            f"{len(release['escape'])} links to the box (bottleneck in yellow)."
         )
     for key, value in entry.get("question", {}).items():
         asked = {"capture": "capture opening d+ =", "caged": "caged at", "release":

@@ -269,7 +269,9 @@ def test_the_review_shows_release_verdicts(tmp_path: Path) -> None:
           "--report", str(review)])  # fmt: skip
     page = " ".join(review.read_text().split())
     assert "held apart at any opening above d- = sqrt(10000/109) = 9.57826, the fingers" in page
-    assert "none above d-^2 = 10000/109" in page
+    assert "none above d-^2 = 10000/109); at d- they can, along 2 links to the box" in page
+    claim0 = page[page.index('id="claim-0"') : page.index('id="claim-1"')]
+    assert claim0.count('stroke="#b58900"') == 2  # the wall slid along, the span to its foot
     assert "Question: held at 957/100." in page
     assert "Verdict: the claim fails: not held at 957/100" in page
 
