@@ -203,10 +203,11 @@ def _words(entry: dict[str, Any]) -> list[str]:
         )
     release = witnesses.get("release")
     if release:
+        pairs = len(release["component"])
         lines.append(
             "Whole polygon: held apart at any opening above "
             f"d- = {_root(release['d2'])}, the fingers cannot let the part go (a class of "
-            f"{len(release['component'])} vertex pairs, {len(release['leaving'])} links leaving "
+            f"{pairs} vertex pair{'s' * (pairs != 1)}, {len(release['leaving'])} links leaving "
             f"it, none above d-^2 = {release['d2']}); at d- they can, along "
             f"{len(release['escape'])} links to the box (bottleneck in yellow)."
         )
