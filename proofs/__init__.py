@@ -21,6 +21,7 @@ from proofs import (
     endpoints,
     grown_boundary,
     lemma1,
+    release_certificate,
     rounding_test,
     type2_reduction,
 )
@@ -37,6 +38,7 @@ MODULES = (
     grown_boundary,
     capture_pieces,
     cage_certificate,
+    release_certificate,
     disc_bracket,
     disc_release,
     rounding_test,
