@@ -251,46 +251,12 @@ class DiscEscapeGrid:
     # -- escape levels -----------------------------------------------------------------------
     def levels(self) -> Array:
         """Every configuration's escape level in squared cells (``cap`` for none below it)."""
-        if self._levels is not None:
-            return self._levels
-        dtype = np.uint16 if self.cap < 2**16 else np.uint32
-        size = len(self.points)
-        weight = np.empty((size, size), dtype=dtype)
-        ci, cj = self.ci.astype(np.int32), self.cj.astype(np.int32)
-        for row in range(0, size, 512):  # in blocks: no N x N temporaries wider than dtype
-            di = ci[row : row + 512, None] - ci[None, :]
-            dj = cj[row : row + 512, None] - cj[None, :]
-            weight[row : row + 512] = np.minimum(di * di + dj * dj, self.cap)
-        level = np.full_like(weight, self.cap)
-        np.fill_diagonal(level, 0)
-        sweeps = self._sweeps()
-        # dirty[d, p]: row p (the first centre at p) changed since it last fed direction d
-        dirty = np.ones((len(sweeps), size), dtype=bool)
-        changed = True
-        while changed:
-            changed = False
-            for direction, sweep in enumerate(sweeps):
-                for sources, targets in sweep:
-                    pick = dirty[direction, sources]
-                    if not pick.any():
-                        continue
-                    fed, fedto = sources[pick], targets[pick]
-                    dirty[direction, fed] = False
-                    old = level[fedto]
-                    new = np.minimum(old, np.maximum(level[fed], weight[fedto]))
-                    rows = (new < old).any(axis=1)
-                    if rows.any():
-                        level[fedto[rows]] = new[rows]
-                        dirty[:, fedto[rows]] = True
-                        changed = True
-            swapped = level.T.copy()  # the second centre's moves are the first's, swapped
-            rows = (swapped < level).any(axis=1)
-            if rows.any():
-                np.minimum(level, swapped, out=level)
-                dirty[:, rows] = True
-                changed = True
-        self._levels = level
-        return level
+        if self._levels is None:
+            weight = self._weights()
+            level = np.full_like(weight, self.cap)
+            np.fill_diagonal(level, 0)
+            self._levels = self._relax(level, weight, escape=True)
+        return self._levels
 
     def release_levels(self) -> Array:
         """Every configuration's *release level* in squared cells: the largest, over grid
@@ -300,22 +266,36 @@ class DiscEscapeGrid:
         which leaves the grid's rectangle, and with it the polygon, behind). The mirror of
         :meth:`levels`: the same sweeps with max and min exchanged. Openings above ``cap``
         count as ``cap``."""
-        if self._release is not None:
-            return self._release
+        if self._release is None:
+            weight = self._weights()
+            ci, cj = self.ci, self.cj
+            on_frame = (ci == ci.min()) | (ci == ci.max()) | (cj == cj.min()) | (cj == cj.max())
+            level = np.zeros_like(weight)
+            level[on_frame, :] = weight[on_frame, :]
+            level[:, on_frame] = weight[:, on_frame]
+            self._release = self._relax(level, weight, escape=False)
+        return self._release
+
+    def _weights(self) -> Array:
+        """Squared openings of all configurations in cells, clipped at ``cap``."""
         dtype = np.uint16 if self.cap < 2**16 else np.uint32
         size = len(self.points)
-        ci, cj = self.ci.astype(np.int32), self.cj.astype(np.int32)
         weight = np.empty((size, size), dtype=dtype)
-        for row in range(0, size, 512):
+        ci, cj = self.ci.astype(np.int32), self.cj.astype(np.int32)
+        for row in range(0, size, 512):  # in blocks: no N x N temporaries wider than dtype
             di = ci[row : row + 512, None] - ci[None, :]
             dj = cj[row : row + 512, None] - cj[None, :]
             weight[row : row + 512] = np.minimum(di * di + dj * dj, self.cap)
-        on_frame = (ci == ci.min()) | (ci == ci.max()) | (cj == cj.min()) | (cj == cj.max())
-        level = np.zeros_like(weight)
-        level[on_frame, :] = weight[on_frame, :]
-        level[:, on_frame] = weight[:, on_frame]
+        return weight
+
+    def _relax(self, level: Array, weight: Array, escape: bool) -> Array:
+        """Gauss-Seidel sweeps to the fixed point: a configuration's level is improved by a
+        free move's neighbour, the bottleneck of the path through it (``escape``: the least
+        of the largest openings; else the largest of the least). In place; returned."""
+        better, worse = (np.minimum, np.maximum) if escape else (np.maximum, np.minimum)
         sweeps = self._sweeps()
-        dirty = np.ones((len(sweeps), size), dtype=bool)
+        # dirty[d, p]: row p (the first centre at p) changed since it last fed direction d
+        dirty = np.ones((len(sweeps), len(self.points)), dtype=bool)
         changed = True
         while changed:
             changed = False
@@ -327,19 +307,18 @@ class DiscEscapeGrid:
                     fed, fedto = sources[pick], targets[pick]
                     dirty[direction, fed] = False
                     old = level[fedto]
-                    new = np.maximum(old, np.minimum(level[fed], weight[fedto]))
-                    rows = (new > old).any(axis=1)
+                    new = better(old, worse(level[fed], weight[fedto]))
+                    rows = (new != old).any(axis=1)
                     if rows.any():
                         level[fedto[rows]] = new[rows]
                         dirty[:, fedto[rows]] = True
                         changed = True
-            swapped = level.T.copy()
-            rows = (swapped > level).any(axis=1)
+            swapped = level.T.copy()  # the second centre's moves are the first's, swapped
+            rows = (better(swapped, level) != level).any(axis=1)
             if rows.any():
-                np.maximum(level, swapped, out=level)
+                better(level, swapped, out=level)
                 dirty[:, rows] = True
                 changed = True
-        self._release = level
         return level
 
     def _sweeps(self) -> list[list[tuple[Array, Array]]]:

@@ -138,14 +138,15 @@ def _moved(vertices, cos: Fraction, sin: Fraction, shift: tuple[Fraction, Fracti
     ]
 
 
-@pytest.mark.parametrize(
-    ("cos", "sin", "shift"),
-    [
-        (Fraction(1), Fraction(0), (Fraction(7, 3), Fraction(-2))),
-        (Fraction(3, 5), Fraction(4, 5), (Fraction(0), Fraction(0))),
-        (Fraction(-5, 13), Fraction(12, 13), (Fraction(1, 2), Fraction(5))),
-    ],
-)
+#: Exact rigid motions ``(cos, sin, shift)``: a translation and two rational rotations.
+MOTIONS = [
+    (Fraction(1), Fraction(0), (Fraction(7, 3), Fraction(-2))),
+    (Fraction(3, 5), Fraction(4, 5), (Fraction(0), Fraction(0))),
+    (Fraction(-5, 13), Fraction(12, 13), (Fraction(1, 2), Fraction(5))),
+]
+
+
+@pytest.mark.parametrize(("cos", "sin", "shift"), MOTIONS)
 def test_brackets_are_invariant_under_rigid_motions(cos, sin, shift) -> None:
     """A rotated and translated copy brackets the same d+: its bracket overlaps the original's
     (each end may differ, the approximations are built in each frame); exact ones agree."""

@@ -44,7 +44,7 @@ from exactcap.cages import disc_release
 from exactcap.cages.disc_release import NO_MOVE, disc_releases, stretching_grasps
 from exactcap.cages.release import StretchingSink, release_openings
 from exactcap.discs.grasps import analyse_disc
-from tests.cages.test_disc_capture import _moved
+from tests.cages.test_disc_capture import MOTIONS, _moved
 
 DOVETAIL = [[-10, -4], [10, -4], [10, 10], [2, 10], [5, 0], [-5, 0], [-2, 10], [-10, 10]]
 
@@ -119,14 +119,7 @@ def test_random_undercuts_are_bracketed_below_the_grasp(seed: int, radius: Fract
         assert release.lower.attained_by in ("release", "move")
 
 
-@pytest.mark.parametrize(
-    ("cos", "sin", "shift"),
-    [
-        (Fraction(1), Fraction(0), (Fraction(7, 3), Fraction(-2))),
-        (Fraction(3, 5), Fraction(4, 5), (Fraction(0), Fraction(0))),
-        (Fraction(-5, 13), Fraction(12, 13), (Fraction(1, 2), Fraction(5))),
-    ],
-)
+@pytest.mark.parametrize(("cos", "sin", "shift"), MOTIONS)
 def test_brackets_are_invariant_under_rigid_motions(cos, sin, shift) -> None:
     """A rotated and translated copy brackets the same d-: the two brackets overlap, and
     both hold the hand value."""
