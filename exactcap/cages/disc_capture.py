@@ -42,7 +42,7 @@ and O(n) exact surd tests per finger for the segment checks.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -79,6 +79,7 @@ __all__ = [
     "escape_levels",
     "locate",
     "refine_samples",
+    "refinement_rounds",
     "segment_clear",
     "squeezing_grasps",
 ]
@@ -157,41 +158,65 @@ def disc_captures(
     for index, grasp in enumerate(grasps):
         if grasp.type == 2:
             feet.setdefault(grasp.second, []).append((index, grasp.fingers[1]))
+    clear: dict[int, bool] | None = None
+
+    def one_round(samples: ArcSamples, round_number: int) -> list[DiscCapture]:
+        nonlocal clear
+        reason: str | None = None
+        try:
+            inner: GridPolygon | None = build_inner(boundary, samples)
+        except ApproximationError:
+            inner = None  # the lower end falls back to |g|, always a lower bound
+        try:
+            outer: GridPolygon | None = build_outer(boundary, samples, feet)
+        except ApproximationError as error:
+            outer, reason = None, str(error)
+        if outer is not None and clear is None:
+            clear = {i: _moves_clear(boundary, g, i, outer) for i, g in enumerate(grasps)}
+        lowers = (
+            _lower_ends(boundary, inner, grasps)
+            if inner is not None
+            else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+        )
+        uppers = _upper_ends(boundary, outer, grasps, clear or {}) if outer is not None else None
+        results = []
+        for index, grasp in enumerate(grasps):
+            upper = None if uppers is None else uppers[index]
+            why = reason
+            if upper is None and why is None:
+                why = "a finger's move onto the outer polygon leaves the free space"
+            lower = lowers[index]
+            results.append(
+                bracket_result(grasp, lower, upper, tolerance, round_number, samples, why)
+            )
+        return results
+
+    return refinement_rounds(
+        boundary, one_round, "disc capture", tolerance, max_rounds=max_rounds,
+        max_samples=max_samples,
+    )  # fmt: skip
+
+
+def refinement_rounds(
+    boundary: GrownBoundary,
+    one_round: Callable[[ArcSamples, int], list[DiscCapture]],
+    label: str,
+    tolerance: Fraction,
+    *,
+    max_rounds: int,
+    max_samples: int,
+) -> list[DiscCapture]:
+    """Brackets from ``one_round(samples, round_number)``, refined round after round: more
+    arc samples near the bottlenecks (:func:`refine_samples`, a quarter of ``max_samples`` a
+    round at most, ``max_samples`` in all beyond the first round's) until every bracket is
+    narrow enough, nothing near an arc is left to refine, or ``max_rounds`` rounds ran. The
+    last round's brackets. Shared by the capture and release brackets."""
     samples = ArcSamples.initial(boundary)
     budget = samples.count + max_samples
     results: list[DiscCapture] = []
-    clear: dict[int, bool] | None = None
-    with task("disc capture: refinement rounds", max_rounds) as advance:
+    with task(f"{label}: refinement rounds", max_rounds) as advance:
         for round_number in range(1, max_rounds + 1):
-            reason: str | None = None
-            try:
-                inner: GridPolygon | None = build_inner(boundary, samples)
-            except ApproximationError:
-                inner = None  # the lower end falls back to |g|, always a lower bound
-            try:
-                outer: GridPolygon | None = build_outer(boundary, samples, feet)
-            except ApproximationError as error:
-                outer, reason = None, str(error)
-            if outer is not None and clear is None:
-                clear = {i: _moves_clear(boundary, g, i, outer) for i, g in enumerate(grasps)}
-            lowers = (
-                _lower_ends(boundary, inner, grasps)
-                if inner is not None
-                else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
-            )
-            uppers = (
-                _upper_ends(boundary, outer, grasps, clear or {}) if outer is not None else None
-            )
-            results = []
-            for index, grasp in enumerate(grasps):
-                upper = None if uppers is None else uppers[index]
-                why = reason
-                if upper is None and why is None:
-                    why = "a finger's move onto the outer polygon leaves the free space"
-                lower = lowers[index]
-                results.append(
-                    bracket_result(grasp, lower, upper, tolerance, round_number, samples, why)
-                )
+            results = one_round(samples, round_number)
             advance(1)
             allowance = min(budget, samples.count + max(max_samples // 4, 1))
             refined = refine_samples(boundary, samples, results, tolerance, allowance)

@@ -54,7 +54,7 @@ from exactcap.cages.disc_capture import (
     d2_to_segment,
     escape_levels,
     locate,
-    refine_samples,
+    refinement_rounds,
     segment_clear,
 )
 from exactcap.cages.disc_chains import (
@@ -68,7 +68,6 @@ from exactcap.cages.release import VertexPairCover
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.discs.grown import GrownBoundary
 from exactcap.geometry.polygon import Point
-from exactcap.progress import task
 
 __all__ = ["disc_releases", "stretching_grasps"]
 
@@ -96,46 +95,43 @@ def disc_releases(
     grasps = stretching_grasps(analysis)
     if not grasps:
         return []
-    samples = ArcSamples.initial(boundary)
-    budget = samples.count + max_samples
-    results: list[DiscCapture] = []
     clear: list[bool] | None = None
-    with task("disc release: refinement rounds", max_rounds) as advance:
-        for round_number in range(1, max_rounds + 1):
-            try:
-                inner: GridPolygon | None = build_inner(boundary, samples)
-            except ApproximationError:
-                inner = None  # the upper end falls back to |g|, always an upper bound
-            reason: str | None = None
-            try:
-                outer: GridPolygon | None = build_outer(boundary, samples, {})
-            except ApproximationError as error:
-                outer, reason = None, str(error)
-            if outer is not None and clear is None:
-                clear = [_moves_clear(boundary, grasp, outer) for grasp in grasps]
-            uppers = (
-                _upper_ends(inner, grasps)
-                if inner is not None
-                else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+
+    def one_round(samples: ArcSamples, round_number: int) -> list[DiscCapture]:
+        nonlocal clear
+        try:
+            inner: GridPolygon | None = build_inner(boundary, samples)
+        except ApproximationError:
+            inner = None  # the upper end falls back to |g|, always an upper bound
+        reason: str | None = None
+        try:
+            outer: GridPolygon | None = build_outer(boundary, samples, {})
+        except ApproximationError as error:
+            outer, reason = None, str(error)
+        if outer is not None and clear is None:
+            clear = [_moves_clear(boundary, grasp, outer) for grasp in grasps]
+        uppers = (
+            _upper_ends(inner, grasps)
+            if inner is not None
+            else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+        )
+        lowers = _lower_ends(boundary, outer, grasps, clear or []) if outer else None
+        results = []
+        for index, grasp in enumerate(grasps):
+            lower = None if lowers is None else lowers[index]
+            why = None if lower is not None else reason or NO_MOVE
+            if lower is None:
+                lower = CaptureEnd(boundary.tower(0), "nothing", None)
+            result = bracket_result(
+                grasp, lower, uppers[index], tolerance, round_number, samples, None
             )
-            lowers = _lower_ends(boundary, outer, grasps, clear or []) if outer else None
-            results = []
-            for index, grasp in enumerate(grasps):
-                lower = None if lowers is None else lowers[index]
-                why = reason if lower is None and reason else (NO_MOVE if lower is None else None)
-                if lower is None:
-                    lower = CaptureEnd(boundary.tower(0), "nothing", None)
-                result = bracket_result(
-                    grasp, lower, uppers[index], tolerance, round_number, samples, None
-                )
-                results.append(dataclasses.replace(result, reason=why))
-            advance(1)
-            allowance = min(budget, samples.count + max(max_samples // 4, 1))
-            refined = refine_samples(boundary, samples, results, tolerance, allowance)
-            if refined is None:
-                break
-            samples = refined
-    return results
+            results.append(dataclasses.replace(result, reason=why))
+        return results
+
+    return refinement_rounds(
+        boundary, one_round, "disc release", tolerance, max_rounds=max_rounds,
+        max_samples=max_samples,
+    )  # fmt: skip
 
 
 def _gradient_node(
