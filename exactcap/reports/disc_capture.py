@@ -120,40 +120,50 @@ def render_capture_table(analysis: DiscAnalysis, captures: Sequence[DiscCapture]
     """The text table printed after the disc report with ``--global``."""
     if not captures:
         return "\nWhole polygon: no squeezing grasp to bracket.\n"
-    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
     lines = [
         "",
         "Whole polygon, capture opening d+ of the disc centres (exact bracket "
         "lower <= d+ <= upper):",
         f"  {RULE}",
-        "  #  features  lower        upper        width     lower^2  upper^2",
+        _HEADER,
     ]
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
     for capture in captures:
-        grasp = capture.grasp
-        upper = capture.upper
-        width = capture.width
-        if upper is None:
-            upper_text, upper_sq, width_text = "unknown", "-", "-"
-        else:
-            upper_text = f"{float(upper.value):.10g}"
-            upper_sq = _short(upper.squared)
-            width_text = "0 (exact)" if capture.exact else f"{float(width or 0):.2g}"
-        lines.append(
-            f"  {number[id(grasp)]:<2} {_grasp_name(analysis, grasp):<9} "
-            f"{float(capture.lower.value):<12.10g} {upper_text:<12} {width_text:<9} "
-            f"{_short(capture.lower.squared)}  {upper_sq}"
-        )
-        if capture.reason:
-            lines.append(f"     upper: {capture.reason}")
-        elif not capture.converged:
-            lines.append(
-                f"     not narrower than the tolerance after {capture.rounds} rounds "
-                f"({capture.samples} arc samples)"
-            )
-        if grasp.interval is None:
+        lines += _bracket_lines(analysis, number[id(capture.grasp)], capture, "upper")
+        if capture.grasp.interval is None:
             lines.append(f"     local interval: {LOCAL}")
     lines.append("  (features: c = grown-boundary corner, p = piece, as listed above)")
     return "\n".join(lines) + "\n"
+
+
+_HEADER = "  #  features  lower        upper        width     lower^2  upper^2"
+
+
+def _bracket_lines(
+    analysis: DiscAnalysis, number: int, bracket: DiscCapture, missing: str
+) -> list[str]:
+    """A bracket's row (grasp ``number`` of the report), and a line saying why it is not
+    narrower (``missing``: the end a ``reason`` is about)."""
+    upper, width = bracket.upper, bracket.width
+    if upper is None:
+        upper_text, upper_sq, width_text = "unknown", "-", "-"
+    else:
+        upper_text = f"{float(upper.value):.10g}"
+        upper_sq = _short(upper.squared)
+        width_text = "0 (exact)" if bracket.exact else f"{float(width or 0):.2g}"
+    lines = [
+        f"  {number:<2} {_grasp_name(analysis, bracket.grasp):<9} "
+        f"{float(bracket.lower.value):<12.10g} {upper_text:<12} {width_text:<9} "
+        f"{_short(bracket.lower.squared)}  {upper_sq}"
+    ]
+    if bracket.reason:
+        lines.append(f"     {missing}: {bracket.reason}")
+    elif not bracket.converged:
+        lines.append(
+            f"     not narrower than the tolerance after {bracket.rounds} rounds "
+            f"({bracket.samples} arc samples)"
+        )
+    return lines
 
 
 def render_release_table(analysis: DiscAnalysis, releases: Sequence[DiscCapture]) -> str:
@@ -161,28 +171,14 @@ def render_release_table(analysis: DiscAnalysis, releases: Sequence[DiscCapture]
     when no stretching grasp is listed."""
     if not releases:
         return ""
-    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
     lines = [
         "",
         "Whole polygon, release opening d- of the disc centres of stretching grasps (exact "
         "bracket lower <= d- <= upper):",
         f"  {RELEASE_RULE}",
-        "  #  features  lower        upper        width     lower^2  upper^2",
+        _HEADER,
     ]
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
     for release in releases:
-        grasp, upper = release.grasp, release.upper
-        assert upper is not None  # |g| bounds every release opening
-        width = "0 (exact)" if release.exact else f"{float(release.width or 0):.2g}"
-        lines.append(
-            f"  {number[id(grasp)]:<2} {_grasp_name(analysis, grasp):<9} "
-            f"{float(release.lower.value):<12.10g} {float(upper.value):<12.10g} {width:<9} "
-            f"{_short(release.lower.squared)}  {_short(upper.squared)}"
-        )
-        if release.reason:
-            lines.append(f"     lower: {release.reason}")
-        elif not release.converged:
-            lines.append(
-                f"     not narrower than the tolerance after {release.rounds} rounds "
-                f"({release.samples} arc samples)"
-            )
+        lines += _bracket_lines(analysis, number[id(release.grasp)], release, "lower")
     return "\n".join(lines) + "\n"
