@@ -91,8 +91,8 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
         default=None,
         help=(
             "with --radius and --global: how many arc samples the refinement of the capture "
-            "brackets may add (default 256); more narrows the brackets, each round costs "
-            "two sweeps over the polygon and the samples"
+            "and release brackets may add (default 256); more narrows the brackets, each "
+            "round costs two sweeps over the polygon and the samples"
         ),
     )
     analyse_parser.add_argument(
@@ -187,10 +187,9 @@ def _run_disc(
     releases: list[DiscCapture] = []
     if arguments.global_openings:
         from exactcap.cages.disc_capture import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, disc_captures
-
-        tolerance = arguments.tolerance or DEFAULT_TOLERANCE
         from exactcap.cages.disc_release import disc_releases
 
+        tolerance = arguments.tolerance or DEFAULT_TOLERANCE
         samples = DEFAULT_SAMPLES if arguments.arc_samples is None else arguments.arc_samples
         captures = disc_captures(analysis, tolerance=tolerance, max_samples=samples)
         releases = disc_releases(analysis, tolerance=tolerance, max_samples=samples)
