@@ -38,7 +38,14 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["EXTENDED", "quotient_roots", "refined_differences", "rounded", "rounded_differences"]
+__all__ = [
+    "EXTENDED",
+    "nearest_doubles",
+    "quotient_roots",
+    "refined_differences",
+    "rounded",
+    "rounded_differences",
+]
 
 
 def _extended_arithmetic() -> bool:
@@ -97,7 +104,11 @@ def _nearest(value: Extended, scale: Extended) -> tuple[NDArray[np.float64], NDA
 def rounded(numerators: Ints, squares: Ints) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """``(f, decided)``: ``f`` the double nearest to ``c / sqrt(L)`` where ``decided``;
     elsewhere the exact path must decide. O(1) numpy operations."""
-    roots = quotient_roots(numerators, squares)
+    return nearest_doubles(quotient_roots(numerators, squares))
+
+
+def nearest_doubles(roots: Extended) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """:func:`rounded` from roots already approximated by :func:`quotient_roots`."""
     return _nearest(roots, roots)
 
 

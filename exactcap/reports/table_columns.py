@@ -38,9 +38,9 @@ import numpy as np
 
 from exactcap.arithmetic.rounded_roots import (
     EXTENDED,
+    nearest_doubles,
     quotient_roots,
     refined_differences,
-    rounded,
     rounded_differences,
 )
 from exactcap.grasps.intervals import candidate_plan
@@ -199,6 +199,7 @@ def _group(
     xs, ys, size = texts.xs, texts.ys, len(texts.xs)
     index = block + part
     m, other = table.first[index], table.second[index]
+    low_roots = None
     if code == 0:
         dx, dy = xs[other] - xs[m], ys[other] - ys[m]
         low_c = low_l = dx * dx + dy * dy
@@ -209,29 +210,34 @@ def _group(
         ex, ey = xs[(other + 1) % size] - ax, ys[(other + 1) % size] - ay
         wx, wy = xs[m] - ax, ys[m] - ay
         low_c, low_l = np.abs(ex * wy - ey * wx), ex * ex + ey * ey
-        distance, ok = rounded(low_c, low_l)
+        low_roots = quotient_roots(low_c, low_l)
+        distance, ok = nearest_doubles(low_roots)
         ok &= texts.user_edge_array[other] >= 0
     intervals = None
     if with_interval:
-        values, decided = _intervals(rows, code, index, low_c, low_l)
+        if low_roots is None:
+            low_roots = quotient_roots(low_c, low_l)
+        values, decided = _intervals(rows, code, index, m, other, low_c, low_l, low_roots)
         ok &= decided
         intervals = _kept(values, ok)
     kept = np.flatnonzero(ok)
-    low_c, low_l, m, other = low_c[kept], low_l[kept], m[kept], other[kept]
+    low_c, low_l = low_c[kept], low_l[kept]
     feet = None
     if code == 0:
         squared = list(map(str, low_c.tolist()))
     else:
         squared = _square_texts(low_c, low_l)
-        ax, ay = xs[other], ys[other]
-        ex, ey = xs[(other + 1) % size] - ax, ys[(other + 1) % size] - ay
-        along = (xs[m] - ax) * ex + (ys[m] - ay) * ey
+        along = (wx * ex + wy * ey)[kept]
         feet = list(
-            zip(_foot_texts(ax, ex, along, low_l), _foot_texts(ay, ey, along, low_l), strict=True)
+            zip(
+                _foot_texts(ax[kept], ex[kept], along, low_l),
+                _foot_texts(ay[kept], ey[kept], along, low_l),
+                strict=True,
+            )
         )
     return ColumnGroup(
-        code, part[kept], table.type[index[kept]], table.kind[index[kept]], m, other, squared,
-        distance[kept], feet, intervals,
+        code, part[kept], table.type[index[kept]], table.kind[index[kept]], m[kept],
+        other[kept], squared, distance[kept], feet, intervals,
     )  # fmt: skip
 
 
@@ -245,13 +251,20 @@ def _kept(values: dict[str, Any], ok: np.ndarray) -> IntervalColumns:
 
 
 def _intervals(
-    rows: TableRows, code: int, index: np.ndarray, low_c: np.ndarray, low_l: np.ndarray
+    rows: TableRows,
+    code: int,
+    index: np.ndarray,
+    m: np.ndarray,
+    other: np.ndarray,
+    low_c: np.ndarray,
+    low_l: np.ndarray,
+    low_roots: np.ndarray,
 ) -> tuple[dict[str, Any], np.ndarray]:
-    """The interval columns of rows ``index`` from their witnesses (``|mn| = low_c /
-    sqrt(low_l)``), and whether every float and Lemma 1 of a row are decided."""
+    """The interval columns of rows ``index`` (features ``m``, ``other``) from their
+    witnesses (``|mn| = low_c / sqrt(low_l)``, approximated by ``low_roots``), and whether
+    every float and Lemma 1 of a row are decided."""
     table, texts = rows.table, rows.texts
     xs, ys, size = texts.xs, texts.ys, len(texts.xs)
-    m, other = table.first[index], table.second[index]
     endpoint, apex, through, line = _entries(size, code, m, other, table.witness[index])
     on_ray = apex >= 0
     apex_, through_ = np.where(on_ray, apex, 0), np.where(on_ray, through, 0)
@@ -265,8 +278,8 @@ def _intervals(
     apex_square = wx * wx + wy * wy
     high_c = np.where(at_apex, apex_square, np.abs(np.where(on_ray, ux * wy - uy * wx, line_cross)))
     high_l = np.where(at_apex, apex_square, np.where(on_ray, ux * ux + uy * uy, ex * ex + ey * ey))
-    high_roots, low_roots = quotient_roots(high_c, high_l), quotient_roots(low_c, low_l)
-    hi, hi_ok = rounded(high_c, high_l)
+    high_roots = quotient_roots(high_c, high_l)
+    hi, hi_ok = nearest_doubles(high_roots)
     width, width_ok = rounded_differences(high_roots, low_roots)
     close = np.flatnonzero(~width_ok)
     if len(close):
