@@ -119,9 +119,9 @@ class DiscInterval:
         """The IV-B candidate attaining ``D*`` (the first least one)."""
         return self.ends.attained_by
 
-    @property
+    @functools.cached_property
     def width(self) -> Surd:
-        """``hi - lo``, exactly."""
+        """``hi - lo``, exactly (built on first access and kept: the ranking compares it)."""
         return self.hi - self.lo
 
 
