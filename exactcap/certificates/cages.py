@@ -50,7 +50,16 @@ from exactcap.cages.merge_tree import Ratio
 from exactcap.errors import InputError, InvariantError
 from exactcap.geometry.polygon import Polygon
 
-__all__ = ["QUESTIONS", "CageWitnesses", "Step", "chain", "judge", "parse_question", "reach"]
+__all__ = [
+    "QUESTIONS",
+    "CageWitnesses",
+    "Step",
+    "chain",
+    "judge",
+    "parse_question",
+    "reach",
+    "slide",
+]
 
 Feature = tuple[str, int]
 #: A link at a node: its id, the node it leads to and its record.
@@ -102,15 +111,7 @@ class CageWitnesses:
         m = self.cover.size
         a, b = self.cover.link_ends[link]
         end = b if a == start else a
-        (i, j), (k, o) = divmod(start, m), divmod(end, m)
-        if i == k:
-            fixed, moved = i, (j, o)
-        elif i == o:
-            fixed, moved = i, (j, k)
-        elif j == k:
-            fixed, moved = j, (i, o)
-        else:
-            fixed, moved = j, (i, k)
+        fixed, moved = slide(start, end, m)
         tri = self.cover.triangulation
         across = sorted(set(tri.triangles[moved[0]]) & set(tri.triangles[moved[1]]))
         record = {
@@ -193,6 +194,20 @@ class CageWitnesses:
         """The links at ``piece`` in id order, each with the piece it leads to and its record."""
         for link in sorted(self._adjacent[piece]):
             yield (link, *self._link(link, piece))
+
+
+def slide(start: int, end: int, size: int) -> tuple[int, list[int]]:
+    """``(fixed, [from, to])`` of a link between the nodes ``start`` and ``end`` that are
+    pairs ``(i, j)`` numbered ``i * size + j`` and share one member: the one that stays, and
+    the other one's move. O(1)."""
+    (i, j), (k, o) = divmod(start, size), divmod(end, size)
+    if i == k:
+        return i, [j, o]
+    if i == o:
+        return i, [j, k]
+    if j == k:
+        return j, [i, o]
+    return j, [i, k]
 
 
 def reach(

@@ -40,7 +40,7 @@ from exactcap.arithmetic.rationals import format_rational
 from exactcap.cages.free_space import Triangulation
 from exactcap.cages.merge_tree import sweep_merges
 from exactcap.cages.release import StretchingSink, VertexPairCover
-from exactcap.certificates.cages import Step, chain, reach
+from exactcap.certificates.cages import Step, chain, reach, slide
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Ring
 
@@ -74,11 +74,11 @@ class ReleaseWitnesses:
 
     @functools.cached_property
     def _box(self) -> set[int]:
-        """The triangulation's vertices on the box."""
+        """The triangulation's vertices on the box: those the release sweep links to its
+        root (:class:`~exactcap.cages.release.VertexPairCover`; the ring's own vertices lie
+        inside the box's margin)."""
         tri = self.triangulation
-        x_lo, x_hi, y_lo, y_hi = min(tri.xs), max(tri.xs), min(tri.ys), max(tri.ys)
-        return {v for v, (x, y) in enumerate(zip(tri.xs, tri.ys, strict=True))
-                if x in (x_lo, x_hi) or y in (y_lo, y_hi)}  # fmt: skip
+        return {v for v in range(tri.polygon_vertex_count, len(tri.xs)) if tri.on_box(v)}
 
     def _node(self, features: Sequence[Feature]) -> int:
         """The grasp's node, checked to be a strict local maximum (the caller has checked
@@ -150,15 +150,7 @@ class ReleaseWitnesses:
         end = b if a == start else a
         if end == self.cover.root:
             return end, {}
-        (i, j), (k, o) = divmod(start, size), divmod(end, size)
-        if i == k:
-            fixed, moved = i, [j, o]
-        elif i == o:
-            fixed, moved = i, [j, k]
-        elif j == k:
-            fixed, moved = j, [i, o]
-        else:
-            fixed, moved = j, [i, k]
+        fixed, moved = slide(start, end, size)
         value = self.ring.frame.squared_length(Fraction(*self.cover.link_values[link]))
         return end, {"moved": moved, "fixed": fixed, "d2": format_rational(value)}
 
