@@ -14,6 +14,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+from collections.abc import Callable
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -282,14 +283,17 @@ INFORMATIONAL = {"tool", "inputs", "id", "reasons", "claimed_type", "opening", "
                  "finger", "format", "question"}  # fmt: skip
 
 
-def test_every_cage_mutation_is_rejected() -> None:
-    """Every leaf of every witness changed (numbers +-1, indices +-1, flags, verdicts),
-    the hash recomputed as a forger would: the verifier rejects each change."""
+def rejected_mutations(
+    certificates: list[dict[str, Any]], changed: Callable[[tuple[Any, ...]], bool]
+) -> int:
+    """Change every leaf whose path ``changed`` picks, in each (verified) certificate, in
+    every way :func:`mutations` gives, re-hash as a forger would, and assert the verifier
+    rejects each; the number of changes."""
     total = 0
-    for certificate in mutation_certificates():
+    for certificate in certificates:
         assert verify(certificate)
         for path, value in leaves(certificate):
-            if path[0] == "certificate_sha256" or INFORMATIONAL & {str(p) for p in path}:
+            if not changed(path):
                 continue
             for new in mutations(value):
                 if new == value:
@@ -299,6 +303,16 @@ def test_every_cage_mutation_is_rejected() -> None:
                 total += 1
                 with pytest.raises(VerificationError):
                     verify(rehash(mutated))
+    return total
+
+
+def test_every_cage_mutation_is_rejected() -> None:
+    """Every leaf of every witness changed (numbers +-1, indices +-1, flags, verdicts),
+    the hash recomputed as a forger would: the verifier rejects each change."""
+    total = rejected_mutations(
+        mutation_certificates(),
+        lambda path: path[0] != "certificate_sha256" and not INFORMATIONAL & set(map(str, path)),
+    )
     assert total >= 2000, total
 
 

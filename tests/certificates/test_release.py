@@ -30,13 +30,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from exactcap import Polygon, analyse, global_results
-from exactcap.certificates.certify import content_hash, parse_claims
+from exactcap.certificates.certify import parse_claims
 from exactcap.cli import main
 from exactcap.errors import InputError
 from exactcap.verify import VerificationError, verify
 from tests.cages.test_capture import with_stretching
-from tests.certificates.test_cages import cage_certificate
-from tests.certificates.test_certificates import SCHEMAS, leaves, mutations, set_leaf
+from tests.certificates.test_cages import cage_certificate, rehash, rejected_mutations
+from tests.certificates.test_certificates import SCHEMAS
 from tests.helpers import ROOT
 
 STEEP = [(-20, -8), (20, -8), (20, 12), (1, 12), (10, 0), (-10, 0), (-1, 12), (-20, 12)]
@@ -59,11 +59,6 @@ def stretch(m: int, k: int, **question: Any) -> dict[str, Any]:
 
 def release_of(certificate: dict[str, Any], claim: int = 0) -> dict[str, Any]:
     return certificate["claims"][claim]["witnesses"]["release"]
-
-
-def rehash(certificate: dict[str, Any]) -> dict[str, Any]:
-    certificate["certificate_sha256"] = content_hash(certificate)
-    return certificate
 
 
 def rejected(certificate: dict[str, Any], match: str = "") -> None:
@@ -248,18 +243,7 @@ def mutation_certificates() -> list[dict[str, Any]]:
 def test_every_release_mutation_is_rejected() -> None:
     """Every leaf of every release witness changed (numbers +-1 or negated, indices +-1), the
     hash recomputed as a forger would: the verifier rejects each change."""
-    total = 0
-    for certificate in mutation_certificates():
-        assert verify(certificate)
-        for path, value in leaves(certificate):
-            if "release" not in path:
-                continue
-            for new in mutations(value):
-                mutated = copy.deepcopy(certificate)
-                set_leaf(mutated, path, new)
-                total += 1
-                with pytest.raises(VerificationError):
-                    verify(rehash(mutated))
+    total = rejected_mutations(mutation_certificates(), lambda path: "release" in path)
     assert total >= 2000, total
 
 
