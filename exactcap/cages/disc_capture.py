@@ -41,6 +41,7 @@ and O(n) exact surd tests per finger for the segment checks.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -96,11 +97,17 @@ class CaptureEnd:
     ``attained_by`` is ``"grasp"`` (the grasp's own opening ``|g|``), ``"moved grasp"``
     (``|g'|``, upper ends only) or ``"escape"``: the exact sweep's bottleneck on the inner
     (lower) or outer (upper) polygon, with ``fingers`` a finger pair attaining it there.
+    Convergence ends (:mod:`exactcap.cages.disc_convergence`) also say what the basin
+    ``meets`` there, and may be attained by an ``"equilibrium"``'s own opening (``"moved
+    equilibrium"``: its ``|m'|``) or a ``"meeting"`` link; ``near`` is then the bottleneck
+    link below the value, where refinement samples (not a finger pair attaining it).
     """
 
     squared: Surd
     attained_by: str
     fingers: tuple[Point, Point] | None
+    meets: str | None = None
+    near: tuple[Point, Point] | None = None
 
     @property
     def value(self) -> Surd:
@@ -150,51 +157,152 @@ def disc_captures(
     (relative), for at most ``max_rounds`` rounds and ``max_samples`` arc samples beyond the
     first round's (each round's sweeps cost O(m^2 log m) in the polygons' size m, so the
     budget bounds the time). See the module docstring."""
-    boundary = analysis.boundary
     grasps = squeezing_grasps(analysis)
     if not grasps:
         return []
-    feet: dict[int, list[tuple[int, SurdPoint]]] = {}
-    for index, grasp in enumerate(grasps):
-        if grasp.type == 2:
-            feet.setdefault(grasp.second, []).append((index, grasp.fingers[1]))
-    clear: dict[int, bool] | None = None
+    marks = GraspMarks(analysis.boundary, grasps)
+    indices = range(len(grasps))
 
     def one_round(samples: ArcSamples, round_number: int) -> list[DiscCapture]:
-        nonlocal clear
-        reason: str | None = None
-        try:
-            inner: GridPolygon | None = build_inner(boundary, samples)
-        except ApproximationError:
-            inner = None  # the lower end falls back to |g|, always a lower bound
-        try:
-            outer: GridPolygon | None = build_outer(boundary, samples, feet)
-        except ApproximationError as error:
-            outer, reason = None, str(error)
-        if outer is not None and clear is None:
-            clear = {i: _moves_clear(boundary, g, i, outer) for i, g in enumerate(grasps)}
-        lowers = (
-            _lower_ends(boundary, inner, grasps)
-            if inner is not None
-            else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
-        )
-        uppers = _upper_ends(boundary, outer, grasps, clear or {}) if outer is not None else None
-        results = []
-        for index, grasp in enumerate(grasps):
-            upper = None if uppers is None else uppers[index]
-            why = reason
-            if upper is None and why is None:
-                why = "a finger's move onto the outer polygon leaves the free space"
-            lower = lowers[index]
-            results.append(
-                bracket_result(grasp, lower, upper, tolerance, round_number, samples, why)
-            )
-        return results
+        return capture_results(BracketRound(marks, samples), indices, tolerance, round_number)
 
     return refinement_rounds(
-        boundary, one_round, "disc capture", tolerance, max_rounds=max_rounds,
+        analysis.boundary, one_round, "disc capture", tolerance, max_rounds=max_rounds,
         max_samples=max_samples,
     )  # fmt: skip
+
+
+class GraspMarks:
+    """The squeezing grasps whose fingers the outer polygon marks (their corners, and the
+    feet of type-2 grasps), and whether each grasp's straight moves onto the marks stay free
+    (decided on the first outer polygon built: the marks do not move with the arc samples).
+    Kept across refinement rounds."""
+
+    def __init__(self, boundary: GrownBoundary, grasps: Sequence[DiscGrasp]) -> None:
+        self.boundary = boundary
+        self.grasps = list(grasps)
+        self.feet: dict[int, list[tuple[int, SurdPoint]]] = {}
+        for index, grasp in enumerate(self.grasps):
+            if grasp.type == 2:
+                self.feet.setdefault(grasp.second, []).append((index, grasp.fingers[1]))
+        self.clear: list[bool] | None = None
+
+    def moved(self, outer: GridPolygon, index: int) -> tuple[Point, Point]:
+        """``g'``: the outer polygon's marks of grasp ``index``'s two fingers."""
+        grasp = self.grasps[index]
+        first = outer.user_point(outer.marks[("corner", grasp.first)])
+        key = ("corner", grasp.second) if grasp.type == 1 else ("foot", index)
+        return first, outer.user_point(outer.marks[key])
+
+    def check_moves(self, outer: GridPolygon) -> None:
+        """Decide :attr:`clear` on ``outer`` (once). O(n) exact tests a finger."""
+        if self.clear is None:
+            self.clear = [
+                all(
+                    segment_clear(self.boundary, finger, target)
+                    for finger, target in zip(grasp.fingers, self.moved(outer, k), strict=True)
+                )
+                for k, grasp in enumerate(self.grasps)
+            ]
+
+
+class BracketRound:
+    """One refinement round's inner and outer polygons for :class:`GraspMarks`' grasps, and
+    what the sweeps need of them, each built on first use: the covers, their links in exact
+    order, the pieces holding given finger pairs. Shared by the capture and convergence
+    brackets (:mod:`exactcap.cages.disc_convergence`), so a round builds each cover once.
+
+    ``inner`` is None when the inner polygon could not be built (lower ends fall back to
+    ``|g|``), ``outer`` None with ``reason`` when the outer one could not."""
+
+    def __init__(self, marks: GraspMarks, samples: ArcSamples) -> None:
+        self.marks, self.samples = marks, samples
+        self.inner: GridPolygon | None
+        self.outer: GridPolygon | None
+        self.reason: str | None = None
+        try:
+            self.inner = build_inner(marks.boundary, samples)
+        except ApproximationError:
+            self.inner = None
+        try:
+            self.outer = build_outer(marks.boundary, samples, marks.feet)
+        except ApproximationError as error:
+            self.outer, self.reason = None, str(error)
+        if self.outer is not None:
+            marks.check_moves(self.outer)
+        self._inner_pieces: dict[int, int] = {}  # by id of the finger pair
+
+    @functools.cached_property
+    def inner_cover(self) -> FreeSpaceCover:
+        """The inner polygon's free-space cover (requires :attr:`inner`)."""
+        assert self.inner is not None
+        return FreeSpaceCover(self.inner.polygon.ring)
+
+    @functools.cached_property
+    def outer_cover(self) -> FreeSpaceCover:
+        """The outer polygon's free-space cover (requires :attr:`outer`)."""
+        assert self.outer is not None
+        return FreeSpaceCover(self.outer.polygon.ring)
+
+    @functools.cached_property
+    def inner_order(self) -> list[int]:
+        """The inner cover's links in exact increasing order. O(L log L)."""
+        return exact_order(self.inner_cover.link_values)
+
+    @functools.cached_property
+    def outer_order(self) -> list[int]:
+        """The outer cover's links in exact increasing order. O(L log L)."""
+        return exact_order(self.outer_cover.link_values)
+
+    def inner_piece(self, fingers: tuple[SurdPoint, SurdPoint]) -> int:
+        """The inner cover's piece holding the finger pair (points of ``F_G``). O(m)."""
+        piece = self._inner_pieces.get(id(fingers))
+        if piece is None:
+            cover = self.inner_cover
+            tri, scale = cover.triangulation, cover.ring.frame.scale
+            piece = cover.piece(*(locate(tri, scale, finger) for finger in fingers))
+            self._inner_pieces[id(fingers)] = piece
+        return piece
+
+    @functools.cached_property
+    def moved(self) -> list[tuple[Point, Point]]:
+        """Every grasp's ``g'`` on the outer polygon (requires :attr:`outer`)."""
+        assert self.outer is not None
+        return [self.marks.moved(self.outer, k) for k in range(len(self.marks.grasps))]
+
+    @functools.cached_property
+    def outer_pieces(self) -> list[int]:
+        """The outer cover's piece holding each grasp's ``g'``. O(m) a grasp."""
+        cover = self.outer_cover
+        tri, scale = cover.triangulation, cover.ring.frame.scale
+        return [cover.piece(locate(tri, scale, p), locate(tri, scale, q)) for p, q in self.moved]
+
+
+def capture_results(
+    bracket_round: BracketRound, indices: Sequence[int], tolerance: Fraction, round_number: int
+) -> list[DiscCapture]:
+    """The capture brackets of grasps ``indices`` (of the round's marks) on this round's
+    polygons (module docstring)."""
+    grasps = [bracket_round.marks.grasps[k] for k in indices]
+    if bracket_round.inner is not None:
+        lowers = _lower_ends(bracket_round, grasps)
+    else:  # the lower end falls back to |g|, always a lower bound
+        lowers = [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+    uppers = _upper_ends(bracket_round, indices) if bracket_round.outer is not None else None
+    results = []
+    for k, (grasp, lower) in enumerate(zip(grasps, lowers, strict=True)):
+        upper = None if uppers is None else uppers[k]
+        why = bracket_round.reason
+        if upper is None and why is None:
+            why = NO_MOVE
+        results.append(
+            bracket_result(grasp, lower, upper, tolerance, round_number, bracket_round.samples, why)
+        )
+    return results
+
+
+#: Why an upper end is unknown when the outer polygon was built.
+NO_MOVE = "a finger's move onto the outer polygon leaves the free space"
 
 
 def refinement_rounds(
@@ -248,17 +356,11 @@ def bracket_result(
 
 
 # -- the two sweeps ----------------------------------------------------------------------------
-def _lower_ends(
-    boundary: GrownBoundary, inner: GridPolygon, grasps: Sequence[DiscGrasp]
-) -> list[CaptureEnd]:
-    cover = FreeSpaceCover(inner.polygon.ring)
-    tri, scale = cover.triangulation, cover.ring.frame.scale
-    pieces = [
-        cover.piece(locate(tri, scale, grasp.fingers[0]), locate(tri, scale, grasp.fingers[1]))
-        for grasp in grasps
-    ]
-    levels = escape_levels(cover, pieces)
-    tower = boundary.tower
+def _lower_ends(bracket_round: BracketRound, grasps: Sequence[DiscGrasp]) -> list[CaptureEnd]:
+    cover = bracket_round.inner_cover
+    pieces = [bracket_round.inner_piece(grasp.fingers) for grasp in grasps]
+    levels = escape_levels(cover, pieces, order=bracket_round.inner_order)
+    tower = bracket_round.marks.boundary.tower
     out = []
     for grasp, piece in zip(grasps, pieces, strict=True):
         value, fingers = levels[piece]
@@ -269,29 +371,23 @@ def _lower_ends(
     return out
 
 
-def _upper_ends(
-    boundary: GrownBoundary,
-    outer: GridPolygon,
-    grasps: Sequence[DiscGrasp],
-    clear: dict[int, bool],
-) -> list[CaptureEnd | None]:
-    cover = FreeSpaceCover(outer.polygon.ring)
-    moved = [_moved_fingers(outer, grasp, index) for index, grasp in enumerate(grasps)]
-    tri, scale = cover.triangulation, cover.ring.frame.scale
-    pieces = [cover.piece(locate(tri, scale, p), locate(tri, scale, q)) for p, q in moved]
-    levels = escape_levels(cover, pieces)
-    tower = boundary.tower
+def _upper_ends(bracket_round: BracketRound, indices: Sequence[int]) -> list[CaptureEnd | None]:
+    marks = bracket_round.marks
+    pieces = [bracket_round.outer_pieces[k] for k in indices]
+    levels = escape_levels(bracket_round.outer_cover, pieces, order=bracket_round.outer_order)
+    tower = marks.boundary.tower
     out: list[CaptureEnd | None] = []
-    for index, grasp in enumerate(grasps):
-        if not clear.get(index, False):
+    for index, piece in zip(indices, pieces, strict=True):
+        if not (marks.clear or [])[index]:
             out.append(None)
             continue
-        (px, py), (qx, qy) = moved[index]
+        grasp, moved = marks.grasps[index], bracket_round.moved[index]
+        (px, py), (qx, qy) = moved
         candidates = [
             CaptureEnd(grasp.distance2, "grasp", None),
-            CaptureEnd(tower((px - qx) ** 2 + (py - qy) ** 2), "moved grasp", moved[index]),
+            CaptureEnd(tower((px - qx) ** 2 + (py - qy) ** 2), "moved grasp", moved),
         ]
-        value, fingers = levels[pieces[index]]
+        value, fingers = levels[piece]
         candidates.append(CaptureEnd(tower(value), "escape", fingers))
         best = candidates[0]
         for candidate in candidates[1:]:
@@ -301,26 +397,17 @@ def _upper_ends(
     return out
 
 
-def _moved_fingers(outer: GridPolygon, grasp: DiscGrasp, index: int) -> tuple[Point, Point]:
-    first = outer.user_point(outer.marks[("corner", grasp.first)])
-    key = ("corner", grasp.second) if grasp.type == 1 else ("foot", index)
-    return first, outer.user_point(outer.marks[key])
-
-
-def _moves_clear(boundary: GrownBoundary, grasp: DiscGrasp, index: int, outer: GridPolygon) -> bool:
-    p, q = _moved_fingers(outer, grasp, index)
-    return segment_clear(boundary, grasp.fingers[0], p) and segment_clear(
-        boundary, grasp.fingers[1], q
-    )
-
-
 def escape_levels(
-    cover: FreeSpaceCover | VertexPairCover, pieces: Sequence[int], descending: bool = False
+    cover: FreeSpaceCover | VertexPairCover,
+    pieces: Sequence[int],
+    descending: bool = False,
+    order: Sequence[int] | None = None,
 ) -> dict[int, tuple[Fraction, tuple[Point, Point] | None]]:
     """For each piece (node), the least level at which its class holds the root's (user
-    units, exactly) and the witness of that link: a Kruskal sweep in exact order. With
-    ``descending`` the greatest level, links taken from the top (superlevel sets: the
-    release sweep's vertex-pair cover). O(L log L)."""
+    units, exactly) and the witness of that link: a Kruskal sweep in exact order (``order``,
+    the links' exact increasing order if already known). With ``descending`` the greatest
+    level, links taken from the top (superlevel sets: the release sweep's vertex-pair
+    cover). O(L log L), O(L) given ``order``."""
     ring = cover.ring
     parent = list(range(len(cover.node_values)))
 
@@ -338,7 +425,8 @@ def escape_levels(
         else:
             waiting.setdefault(piece, []).append(piece)
     root = cover.root
-    order = exact_order(cover.link_values)
+    if order is None:
+        order = exact_order(cover.link_values)
     for link in reversed(order) if descending else order:
         if not waiting:
             break
@@ -465,8 +553,9 @@ def refine_samples(
         spacing = math.sqrt(2 * float(tolerance) * scale / float(r))
         width = float(result.width) / scale if result.width is not None else math.inf
         for end in (result.lower, result.upper):
-            if end is not None and end.fingers is not None:
-                targets.extend((-width, point, spacing) for point in end.fingers)
+            for pair in () if end is None else (end.fingers, end.near):
+                if pair is not None:
+                    targets.extend((-width, point, spacing) for point in pair)
     targets.sort(key=lambda item: item[0])
     refined = samples
     for _, point, spacing in targets:
