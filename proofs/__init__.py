@@ -16,6 +16,7 @@ from proofs import (
     convex_convex,
     convex_escape,
     disc_bracket,
+    disc_convergence,
     disc_release,
     dstar_bound,
     endpoints,
@@ -41,5 +42,6 @@ MODULES = (
     release_certificate,
     disc_bracket,
     disc_release,
+    disc_convergence,
     rounding_test,
 )

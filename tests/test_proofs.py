@@ -12,6 +12,7 @@ from proofs import (
     convex_convex,
     convex_escape,
     disc_bracket,
+    disc_convergence,
     disc_release,
     dstar_bound,
     endpoints,
@@ -68,6 +69,15 @@ def test_convex_escape_fails_with_wrong_identity() -> None:
 def test_disc_release_fails_with_a_wrong_lagrange_identity() -> None:
     with pytest.raises(ProofFailure, match="Lagrange"):
         disc_release.verify(lagrange=lambda delta, y: dot(delta, y) ** 2)
+
+
+def test_disc_convergence_fails_with_a_wrong_arc_distance() -> None:
+    """A claimed distance with the other centre on the arc's side (``- 2 s r cos``) has a
+    minimum at the normal: the proof must refuse it."""
+    with pytest.raises(ProofFailure, match="along the arc"):
+        disc_convergence.verify(
+            arc_distance=lambda s, r, theta: s**2 - 2 * s * r * sympy.cos(theta) + r**2
+        )
 
 
 def test_rounding_test_fails_with_bounds_too_small() -> None:

@@ -28,6 +28,7 @@ from exactcap.inputs.polygon_files import load_polygon
 
 if TYPE_CHECKING:
     from exactcap.cages.disc_capture import DiscCapture
+    from exactcap.cages.disc_convergence import DiscBrackets
     from exactcap.geometry.polygon import Polygon
 
 __all__ = ["add_parser", "run"]
@@ -180,32 +181,43 @@ def _run_disc(
         raise InputError(
             "--engine float has no disc fingers yet: use --radius 0 or the exact engine"
         )
-    analysis = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
+    whole = analyse_disc(polygon, radius, include_stretching=arguments.stretching != "none")
+    analysis = whole
     if types is not None or arguments.immobilizing or arguments.top:
-        analysis = select_grasps(analysis, types, arguments.immobilizing, arguments.top or None)
-    captures: list[DiscCapture] | None = None
+        analysis = select_grasps(whole, types, arguments.immobilizing, arguments.top or None)
+    brackets: DiscBrackets | None = None
     releases: list[DiscCapture] = []
     if arguments.global_openings:
-        from exactcap.cages.disc_capture import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, disc_captures
+        from exactcap.cages.disc_capture import DEFAULT_SAMPLES, DEFAULT_TOLERANCE
+        from exactcap.cages.disc_convergence import disc_brackets
+        from exactcap.cages.disc_minima import local_minima
         from exactcap.cages.disc_release import disc_releases
 
         tolerance = arguments.tolerance or DEFAULT_TOLERANCE
         samples = DEFAULT_SAMPLES if arguments.arc_samples is None else arguments.arc_samples
-        captures = disc_captures(analysis, tolerance=tolerance, max_samples=samples)
+        # every basin counts for convergence, listed or not: minima of the whole analysis
+        brackets = disc_brackets(
+            analysis, minima=local_minima(whole), tolerance=tolerance, max_samples=samples
+        )
         releases = disc_releases(analysis, tolerance=tolerance, max_samples=samples)
     if arguments.json:
         document = disc_document(analysis)
-        if captures is not None:
+        if brackets is not None:
             from exactcap.reports.disc_capture import attach_captures
 
-            attach_captures(document, analysis, captures, releases)
+            attach_captures(document, analysis, brackets.captures, releases, brackets.convergences)
         sys.stdout.write(dumps(document))
     else:
         sys.stdout.write(render_disc_report(analysis, full_exact=arguments.full_exact))
-        if captures is not None:
-            from exactcap.reports.disc_capture import render_capture_table, render_release_table
+        if brackets is not None:
+            from exactcap.reports.disc_capture import (
+                render_capture_table,
+                render_convergence_table,
+                render_release_table,
+            )
 
-            sys.stdout.write(render_capture_table(analysis, captures))
+            sys.stdout.write(render_capture_table(analysis, brackets.captures))
+            sys.stdout.write(render_convergence_table(analysis, brackets.convergences))
             sys.stdout.write(render_release_table(analysis, releases))
     return EXIT_OK
 

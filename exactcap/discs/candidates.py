@@ -47,6 +47,7 @@ __all__ = [
     "FeatureFloats",
     "Kept",
     "arc_corner_pairs",
+    "closed_type1_pairs",
     "piece_pairs",
     "type1_pairs",
     "type2_pairs",
@@ -222,6 +223,27 @@ def type1_pairs(floats: FeatureFloats, include_stretching: bool) -> tuple[Pairs,
         for a, b in zip(sure_squeezing, sure_stretching, strict=True)
     ]
     return list(zip(rows.tolist(), columns.tolist(), strict=True)), kinds
+
+
+def closed_type1_pairs(floats: FeatureFloats) -> Pairs:
+    """Positions ``(i, j)``, ``i < j``, of corner pairs that may pass the squeezing type-1
+    cone tests with *closed* cones and fail the strict ones: each of the four cross products
+    possibly ``>= 0`` and one possibly 0 (a direction on a cone's edge). Row by row. O(c^2).
+
+    The convergence bracket's candidate minima (:mod:`exactcap.cages.disc_minima`) need
+    these; an exact zero is never certain, so every such pair is kept for the exact test."""
+    m, n = floats.point.take(_ROW), floats.point.take(_COLUMN)
+    mn = n - m
+    crosses = [
+        _cross(floats.cone_first.take(_ROW), mn),
+        _cross(mn, floats.cone_second.take(_ROW)),
+        _cross(floats.cone_first.take(_COLUMN), -mn),
+        _cross(-mn, floats.cone_second.take(_COLUMN)),
+    ]
+    nonnegative = np.logical_and.reduce([possibly_positive(x) | possibly_zero(x) for x in crosses])
+    edge = np.logical_or.reduce([possibly_zero(x) for x in crosses])
+    rows, columns = np.nonzero(np.triu(nonnegative & edge, 1))
+    return list(zip(rows.tolist(), columns.tolist(), strict=True))
 
 
 def type2_pairs(floats: FeatureFloats) -> Pairs:

@@ -28,6 +28,7 @@ __all__ = [
     "strictly_inside",
     "strictly_within_arc",
     "type1_kind",
+    "within",
 ]
 
 Coordinate = Surd | Fraction
@@ -53,6 +54,13 @@ def cone(boundary: GrownBoundary, corner: GrownCorner) -> tuple[Direction, Direc
 def strictly_inside(cone: tuple[Direction, Direction], w: Direction) -> bool:
     a, b = cone
     return sign(cross(a, w)) > 0 and sign(cross(w, b)) > 0
+
+
+def within(cone: tuple[Direction, Direction], w: Direction) -> bool:
+    """Whether ``w`` lies in the *closed* cone (its edges included): a reflex corner's cone
+    spans under half a turn, so the two cross products decide it."""
+    a, b = cone
+    return sign(cross(a, w)) >= 0 and sign(cross(w, b)) >= 0
 
 
 def type1_kind(boundary: GrownBoundary, m: GrownCorner, n: GrownCorner) -> str | None:

@@ -1,8 +1,9 @@
 """Text and JSON output of the whole-polygon brackets of disc grasps (``--global``): the
-capture opening of squeezing grasps and the release opening of stretching ones.
+capture and convergence openings of squeezing grasps and the release opening of
+stretching ones.
 
 Each bracket end is an exact square root (``exactcap.cages.disc_capture``,
-``exactcap.cages.disc_release``); text shows the
+``exactcap.cages.disc_convergence``, ``exactcap.cages.disc_release``); text shows the
 correctly rounded value and the exact square when it is short, JSON both in full. The
 order is the disc analysis's, so the output is deterministic.
 """
@@ -19,12 +20,14 @@ from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.geometry.polygon import Point
 
 __all__ = [
+    "CONVERGENCE_RULE",
     "LOCAL",
     "RELEASE_RULE",
     "RULE",
     "attach_captures",
     "capture_entry",
     "render_capture_table",
+    "render_convergence_table",
     "render_release_table",
 ]
 
@@ -38,10 +41,18 @@ RELEASE_RULE = (
     "upper = release level of the grasp on a rational polygon inside the grown one, lower = on "
     "one around it, reached from the grasp by straight moves checked to stay free"
 )
-#: Why the bracket does not replace a local "not covered" interval.
+#: The same for the convergence bracket of a squeezing grasp.
+CONVERGENCE_RULE = (
+    "lower = least level joining the grasp to another candidate minimum of the distance or "
+    "escaping, on a rational polygon inside the grown one; upper = the same to another "
+    "immobilizing grasp or escaping on one around it, reached by straight moves checked to "
+    "stay free"
+)
+#: What stands for the paper's interval where IV-B does not cover a grasp.
 LOCAL = (
-    "the capture bracket guarantees caging below lower, not that squeezing ends in this "
-    "grasp, so the local interval stays not covered"
+    "IV-B does not cover this grasp; the whole-polygon convergence bracket's lower end is "
+    "proven instead: from any opening below it in this grasp's component, squeezing ends "
+    "in this grasp"
 )
 _SHORT = 40
 
@@ -56,12 +67,15 @@ def _end(end: CaptureEnd | None) -> dict[str, Any] | None:
     if end is None:
         return None
     value = end.value
-    return {
+    out = {
         "exact": str(value),
         "float": float(value),
         "squared": str(end.squared),
         "attained_by": end.attained_by,
     }
+    if end.meets is not None:
+        out["meets"] = end.meets
+    return out
 
 
 def capture_entry(capture: DiscCapture, rule: str = RULE) -> dict[str, Any]:
@@ -90,15 +104,21 @@ def attach_captures(
     analysis: DiscAnalysis,
     captures: Sequence[DiscCapture],
     releases: Sequence[DiscCapture] = (),
+    convergences: Sequence[DiscCapture] = (),
 ) -> dict[str, Any]:
-    """Add ``"capture"`` to each squeezing grasp of a :func:`disc_document` and
-    ``"release"`` to each stretching grasp with a bracket (in place)."""
+    """Add ``"capture"`` (and ``"convergence"``, when given) to each squeezing grasp of a
+    :func:`disc_document` and ``"release"`` to each stretching grasp with a bracket (in
+    place)."""
     by_grasp = {id(c.grasp): c for c in captures}
+    converging = {id(c.grasp): c for c in convergences}
     released = {id(r.grasp): r for r in releases}
     for entry, grasp in zip(document["grasps"], analysis.grasps, strict=True):
         capture = by_grasp.get(id(grasp))
         if capture is not None:
             entry["capture"] = capture_entry(capture)
+        convergence = converging.get(id(grasp))
+        if convergence is not None:
+            entry["convergence"] = capture_entry(convergence, CONVERGENCE_RULE)
             if grasp.interval is None:
                 entry["interval"]["local"] = LOCAL
         release = released.get(id(grasp))
@@ -130,9 +150,30 @@ def render_capture_table(analysis: DiscAnalysis, captures: Sequence[DiscCapture]
     number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
     for capture in captures:
         lines += _bracket_lines(analysis, number[id(capture.grasp)], capture, "upper")
-        if capture.grasp.interval is None:
-            lines.append(f"     local interval: {LOCAL}")
     lines.append("  (features: c = grown-boundary corner, p = piece, as listed above)")
+    return "\n".join(lines) + "\n"
+
+
+def render_convergence_table(analysis: DiscAnalysis, convergences: Sequence[DiscCapture]) -> str:
+    """The convergence brackets' text table (``--global``), after the capture table, with
+    what each end's basin meets; empty when no squeezing grasp is listed."""
+    if not convergences:
+        return ""
+    lines = [
+        "",
+        "Whole polygon, convergence opening of the disc centres (exact bracket lower <= "
+        "convergence <= upper <= capture's upper):",
+        f"  {CONVERGENCE_RULE}",
+        _HEADER,
+    ]
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
+    for convergence in convergences:
+        lines += _bracket_lines(analysis, number[id(convergence.grasp)], convergence, "upper")
+        ends = [("lower", convergence.lower), ("upper", convergence.upper)]
+        meets = [f"{name} meets {end.meets}" for name, end in ends if end and end.meets]
+        lines.append(f"     {'; '.join(meets)}")
+        if convergence.grasp.interval is None:
+            lines.append(f"     local interval: {LOCAL}")
     return "\n".join(lines) + "\n"
 
 
