@@ -276,6 +276,21 @@ class DiscEscapeGrid:
             self._release = self._relax(level, weight, escape=False)
         return self._release
 
+    def meeting_levels(self, seeds: list[tuple[tuple[Point, Point], int]]) -> Array:
+        """Every configuration's *meeting level* in squared cells: the least, over grid paths
+        from it to the diagonal or to a seed configuration ``s`` (two grid points, entered at
+        ``enter`` squared cells or its own opening if larger), of the largest opening along
+        the path, the seed's entry included. :meth:`levels` with more sinks: a level below
+        ``cap`` is the bottleneck of a real grid path to the diagonal or to a seed."""
+        weight = self._weights()
+        level = np.full_like(weight, self.cap)
+        np.fill_diagonal(level, 0)
+        for start, enter in seeds:
+            p, q = (self.index[self._cell(point)] for point in start)
+            value = min(self.cap, max(int(weight[p, q]), enter))
+            level[p, q] = level[q, p] = min(int(level[p, q]), value)
+        return self._relax(level, weight, escape=True)
+
     def _weights(self) -> Array:
         """Squared openings of all configurations in cells, clipped at ``cap``."""
         dtype = np.uint16 if self.cap < 2**16 else np.uint32
