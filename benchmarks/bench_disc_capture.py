@@ -1,11 +1,15 @@
-"""Disc-finger capture brackets (``analyse --radius R --global``): width and time.
+"""Disc-finger brackets (``analyse --radius R --global``): width and time.
 
 For random star polygons of n vertices (coordinates up to 10^6, the benchmarks' generator)
 and a radius of 10^4, prints per sample budget (``max_samples``, the arc samples the
-refinement may add after the first round): the disc analysis's time, the brackets' time,
-rounds, arc samples, how many brackets met the tolerance (relative 1e-9) or closed exactly,
-and the median and largest relative width ``(upper - lower) / upper``. One run each; no
-timing is asserted anywhere.
+refinement may add after the first round) two rows: the capture brackets alone
+(``disc_captures``) and the capture and convergence brackets refined together
+(``disc_brackets``, what the CLI runs). Per row: the disc analysis's and the brackets' CPU
+seconds, rounds, arc samples, how many capture brackets met the tolerance (relative 1e-9)
+or closed exactly, and the median and largest relative width ``(upper - lower) / upper``;
+the second row also gives the convergence brackets' widths and how many lie wholly below
+their capture bracket (another basin met before the escape). One run each; no timing is
+asserted anywhere.
 
     python -m benchmarks.bench_disc_capture [--sizes 24 50 100 200] [--budgets 0 64 256]
 """
@@ -20,26 +24,35 @@ from typing import Any
 from benchmarks.polygons import random_star_polygon
 
 
-def measure(n: int, budget: int, radius: Fraction) -> dict[str, Any]:
-    """One row: the star of ``n`` vertices at ``radius`` with ``budget`` extra samples."""
+def measure(n: int, budget: int, radius: Fraction, convergence: bool) -> dict[str, Any]:
+    """One row: the star of ``n`` vertices at ``radius`` with ``budget`` extra samples, the
+    capture brackets alone or (``convergence``) with the convergence brackets."""
     from exactcap import Polygon
     from exactcap.cages.disc_capture import disc_captures
+    from exactcap.cages.disc_convergence import disc_brackets
     from exactcap.discs.grasps import analyse_disc
 
     polygon = Polygon(random_star_polygon(n, seed=n))
-    start = time.perf_counter()
+    start = time.process_time()
     analysis = analyse_disc(polygon, radius)
-    analysed = time.perf_counter()
-    captures = disc_captures(analysis, max_samples=budget, max_rounds=8 if budget else 1)
-    done = time.perf_counter()
-    widths = sorted(
-        float(c.width) / float(c.upper.value)
-        for c in captures
-        if c.upper is not None and c.width is not None
+    analysed = time.process_time()
+    rounds = 8 if budget else 1
+    convergences = []
+    if convergence:
+        both = disc_brackets(analysis, max_samples=budget, max_rounds=rounds)
+        captures, convergences = both.captures, both.convergences
+    else:
+        captures = disc_captures(analysis, max_samples=budget, max_rounds=rounds)
+    done = time.process_time()
+    below = sum(
+        (v.upper.squared - c.lower.squared).sign() < 0
+        for c, v in zip(captures, convergences, strict=False)  # none without convergence
+        if v.upper is not None
     )
     return {
         "n": n,
         "budget": budget,
+        "kind": "+ conv" if convergence else "capture",
         "grasps": len(captures),
         "analyse": analysed - start,
         "brackets": done - analysed,
@@ -47,9 +60,22 @@ def measure(n: int, budget: int, radius: Fraction) -> dict[str, Any]:
         "samples": max((c.samples for c in captures), default=0),
         "converged": sum(c.converged for c in captures),
         "exact": sum(c.exact for c in captures),
-        "median": widths[len(widths) // 2] if widths else float("nan"),
-        "largest": widths[-1] if widths else float("nan"),
+        "widths": _widths(captures),
+        "conv widths": _widths(convergences) if convergence else None,
+        "below": below if convergence else None,
     }
+
+
+def _widths(brackets: list[Any]) -> tuple[float, float]:
+    """Median and largest relative width (NaN for none)."""
+    widths = sorted(
+        float(c.width) / float(c.upper.value)
+        for c in brackets
+        if c.upper is not None and c.width is not None
+    )
+    if not widths:
+        return (float("nan"), float("nan"))
+    return widths[len(widths) // 2], widths[-1]
 
 
 def main() -> None:
@@ -59,19 +85,28 @@ def main() -> None:
     parser.add_argument("--radius", type=Fraction, default=Fraction(10**4))
     arguments = parser.parse_args()
     print(
-        f"{'n':>5} {'budget':>6} {'grasps':>6} {'analyse s':>9} {'brackets s':>10} "
-        f"{'rounds':>6} {'samples':>7} {'met tol':>7} {'exact':>5} {'median w':>9} {'max w':>9}"
+        f"{'n':>5} {'budget':>6} {'kind':>7} {'grasps':>6} {'analyse s':>9} {'brackets s':>10} "
+        f"{'rounds':>6} {'samples':>7} {'met tol':>7} {'exact':>5} {'median w':>9} {'max w':>9} "
+        f"{'conv med':>9} {'conv max':>9} {'below':>5}"
     )
     for n in arguments.sizes:
         for budget in arguments.budgets:
-            row = measure(n, budget, arguments.radius)
-            print(
-                f"{row['n']:>5} {row['budget']:>6} {row['grasps']:>6} {row['analyse']:>9.2f} "
-                f"{row['brackets']:>10.2f} {row['rounds']:>6} {row['samples']:>7} "
-                f"{row['converged']:>7} {row['exact']:>5} {row['median']:>9.2g} "
-                f"{row['largest']:>9.2g}",
-                flush=True,
-            )
+            for convergence in (False, True):
+                row = measure(n, budget, arguments.radius, convergence)
+                median, largest = row["widths"]
+                conv = row["conv widths"]
+                tail = (
+                    f"{conv[0]:>9.2g} {conv[1]:>9.2g} {row['below']:>5}"
+                    if conv is not None
+                    else f"{'':>9} {'':>9} {'':>5}"
+                )
+                print(
+                    f"{row['n']:>5} {row['budget']:>6} {row['kind']:>7} {row['grasps']:>6} "
+                    f"{row['analyse']:>9.2f} {row['brackets']:>10.2f} {row['rounds']:>6} "
+                    f"{row['samples']:>7} {row['converged']:>7} {row['exact']:>5} "
+                    f"{median:>9.2g} {largest:>9.2g} {tail}",
+                    flush=True,
+                )
 
 
 if __name__ == "__main__":
