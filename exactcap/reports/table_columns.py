@@ -15,17 +15,20 @@ numpy instead:
   is in lowest terms (``p`` and ``d'`` are both prime to ``q'``);
 * every float correctly rounded by :mod:`exactcap.arithmetic.rounded_roots` (extended
   precision with a proved rounding test), and ``D*^2 > |mn|^2`` (Lemma 1) proved from the
-  same approximations.
+  same approximations; a float the test leaves undecided (within its margin, about 1 in
+  100) is rounded from its exact value by integer square roots, by the functions of
+  :mod:`exactcap.arithmetic.radicals` the one-row path uses, so the row stays here.
 
-A row any of these leaves undecided (a rounding within the test's margin, an edge of a
-merged chain, an interval the engine computed exactly) is left to the one-row path, which
-gives the same values; the tests compare both on every example and on random polygons.
+A row these leave undecided (Lemma 1 not proved by the approximations, an edge of a merged
+chain, an interval the engine computed exactly) is left to the one-row path, which gives
+the same values; the tests compare both on every example and on random polygons.
 
 The values come in :class:`ColumnGroup` s (rows of one shape, with or without interval),
 so that a writer can lay out a whole column with ``map`` (:mod:`~exactcap.reports.
 table_writer`); :func:`computed_rows` gives the same values as one-row tuples.
 
-Complexity: O(1) numpy operations per block plus O(1) Python work per row to lay out texts.
+Complexity: O(1) numpy operations per block plus O(1) Python work per row to lay out texts,
+and a few microseconds of integer work per undecided float.
 """
 
 from __future__ import annotations
@@ -36,6 +39,10 @@ from typing import Any
 
 import numpy as np
 
+from exactcap.arithmetic.radicals import (
+    nearest_float_sqrt_difference_ratio,
+    nearest_float_sqrt_ratio,
+)
 from exactcap.arithmetic.rounded_roots import (
     EXTENDED,
     nearest_doubles,
@@ -50,6 +57,35 @@ from exactcap.reports.table_rows import Row, TableRows
 __all__ = ["ColumnGroup", "IntervalColumns", "computed_groups", "computed_rows"]
 
 _E = np.longdouble(2.0) ** -64
+
+
+def _settle_roots(
+    values: np.ndarray, decided: np.ndarray, numerators: np.ndarray, squares: np.ndarray
+) -> None:
+    """Round ``c / sqrt(L)`` exactly (integer square roots) into ``values`` where not
+    ``decided``, in place: the double :func:`nearest_float_sqrt_ratio` gives ``c**2 / L``,
+    as the one-row path does. O(1) integer work per undecided entry."""
+    for i in np.flatnonzero(~decided).tolist():
+        c = int(numerators[i])
+        values[i] = nearest_float_sqrt_ratio(c * c, int(squares[i]))
+
+
+def _settle_differences(
+    values: np.ndarray,
+    decided: np.ndarray,
+    high_c: np.ndarray,
+    high_l: np.ndarray,
+    low_c: np.ndarray,
+    low_l: np.ndarray,
+) -> None:
+    """Round ``c_h / sqrt(L_h) - c_l / sqrt(L_l)`` exactly into ``values`` where not
+    ``decided``, in place (:func:`nearest_float_sqrt_difference_ratio`, as the one-row path
+    does). O(1) integer work per undecided entry."""
+    for i in np.flatnonzero(~decided).tolist():
+        ch, cl = int(high_c[i]), int(low_c[i])
+        values[i] = nearest_float_sqrt_difference_ratio(
+            ch * ch, int(high_l[i]), cl * cl, int(low_l[i])
+        )
 
 
 def _square_texts(numerators: np.ndarray, squares: np.ndarray) -> list[str]:
@@ -211,8 +247,9 @@ def _group(
         wx, wy = xs[m] - ax, ys[m] - ay
         low_c, low_l = np.abs(ex * wy - ey * wx), ex * ex + ey * ey
         low_roots = quotient_roots(low_c, low_l)
-        distance, ok = nearest_doubles(low_roots)
-        ok &= texts.user_edge_array[other] >= 0
+        distance, rounded = nearest_doubles(low_roots)
+        ok = texts.user_edge_array[other] >= 0
+        _settle_roots(distance, ~ok | rounded, low_c, low_l)
     intervals = None
     if with_interval:
         if low_roots is None:
@@ -262,7 +299,8 @@ def _intervals(
 ) -> tuple[dict[str, Any], np.ndarray]:
     """The interval columns of rows ``index`` (features ``m``, ``other``) from their
     witnesses (``|mn| = low_c / sqrt(low_l)``, approximated by ``low_roots``), and whether
-    every float and Lemma 1 of a row are decided."""
+    a row's Lemma 1 and witness are decided (its floats always are: the ones the rounding
+    test leaves undecided are rounded exactly)."""
     table, texts = rows.table, rows.texts
     xs, ys, size = texts.xs, texts.ys, len(texts.xs)
     endpoint, apex, through, line = _entries(size, code, m, other, table.witness[index])
@@ -291,7 +329,9 @@ def _intervals(
     # rounded, the comparison below still gives y_h (1 - 7e) > y_l (1 + 7e).
     separated = high_roots * (1 - 8 * _E) > low_roots * (1 + 8 * _E)
     line_edge = np.where(on_ray, -1, texts.user_edge_array[start])
-    decided = hi_ok & width_ok & separated & (on_ray | (line_edge >= 0)) & (high_c > 0)
+    decided = separated & (on_ray | (line_edge >= 0)) & (high_c > 0)
+    _settle_roots(hi, ~decided | hi_ok, high_c, high_l)
+    _settle_differences(width, ~decided | width_ok, high_c, high_l, low_c, low_l)
     user = texts.user_array
     values = {
         "high_c": high_c,
