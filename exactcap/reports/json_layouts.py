@@ -2,7 +2,8 @@
 
 :data:`INDENTED` is the layout of ``json.dumps(document, indent=2)`` for a grasp in the
 ``"grasps"`` list, :data:`COMPACT` that of ``separators=(",", ":")``. The per-ring pieces
-(``vertex``, ``edge``, ``point``, ``head``) are ``%`` templates, filled once per ring vertex;
+(``vertex``, ``edge``, ``point``, ``head``, and where ``D*`` is attained: ``ray_from``,
+``ray_through``, ``line``) are ``%`` templates, filled once per ring vertex or edge;
 the per-row parts are functions built on f-strings, which CPython lays out two to three
 times faster than ``%`` (a measured 0.43 us against 1.05 us for a grasp's first part), for
 the millions of rows of a large analysis. The tests compare both layouts with ``json.dumps``
@@ -30,10 +31,13 @@ class JsonLayout:
     pair: Callable[[str, str, str, str, str, str, str], str]
     #: the same arguments: a whole grasp without interval (``pair`` and ``close``)
     whole_pair: Callable[[str, str, str, str, str, str, str], str]
-    #: (lo2, hi2, lo, hi, width, endpoint, where, nearest): the interval, closing the grasp
-    interval: Callable[[str, str, str, str, str, int, str, str], str]
-    ray: Callable[[int, int], str]  # where D* is attained: (from, through)
-    line: Callable[[int], str]  # where D* is attained: (edge)
+    #: (lo2, hi2, lo, hi, width, endpoint, where, where_end, nearest): the interval,
+    #: closing the grasp; ``where + where_end`` says where ``D*`` is attained: ``ray_from``
+    #: and ``ray_through`` filled, or ``line`` filled and ``""``
+    interval: Callable[[str, str, str, str, str, int, str, str, str], str]
+    ray_from: str  # where D* is attained, a ray: %d its first vertex, up to the second
+    ray_through: str  # the rest of the ray: %d its second vertex
+    line: str  # where D* is attained, a line: %d its edge
     close: str  # closes a grasp without interval
 
 
@@ -56,27 +60,23 @@ def _indented_whole_pair(
 
 
 def _indented_interval(
-    lo2: str, hi2: str, lo: str, hi: str, width: str, endpoint: int, where: str, nearest: str
+    lo2: str,
+    hi2: str,
+    lo: str,
+    hi: str,
+    width: str,
+    endpoint: int,
+    where: str,
+    where_end: str,
+    nearest: str,
 ) -> str:
     return (
         f',\n      "interval": {{\n        "lo_squared": "{lo2}",\n'
         f'        "hi_squared": "{hi2}",\n        "lo": {lo},\n        "hi": {hi},\n'
         f'        "width": {width},\n        "attained": {{\n          "endpoint": {{\n'
-        f'            "vertex": {endpoint}\n          }},\n{where}'
+        f'            "vertex": {endpoint}\n          }},\n{where}{where_end}'
         f'          "nearest": "{nearest}"\n        }}\n      }}\n    }}'
     )
-
-
-def _indented_ray(start: int, through: int) -> str:
-    return (
-        f'          "ray": {{\n            "from": {{\n              "vertex": {start}\n'
-        f'            }},\n            "through": {{\n              "vertex": {through}\n'
-        "            }\n          },\n"
-    )
-
-
-def _indented_line(edge: int) -> str:
-    return f'          "line": {{\n            "edge": {edge}\n          }},\n'
 
 
 def _compact_pair(
@@ -98,21 +98,21 @@ def _compact_whole_pair(
 
 
 def _compact_interval(
-    lo2: str, hi2: str, lo: str, hi: str, width: str, endpoint: int, where: str, nearest: str
+    lo2: str,
+    hi2: str,
+    lo: str,
+    hi: str,
+    width: str,
+    endpoint: int,
+    where: str,
+    where_end: str,
+    nearest: str,
 ) -> str:
     return (
         f',"interval":{{"lo_squared":"{lo2}","hi_squared":"{hi2}","lo":{lo},"hi":{hi},'
-        f'"width":{width},"attained":{{"endpoint":{{"vertex":{endpoint}}},{where}'
+        f'"width":{width},"attained":{{"endpoint":{{"vertex":{endpoint}}},{where}{where_end}'
         f'"nearest":"{nearest}"}}}}}}'
     )
-
-
-def _compact_ray(start: int, through: int) -> str:
-    return f'"ray":{{"from":{{"vertex":{start}}},"through":{{"vertex":{through}}}}},'
-
-
-def _compact_line(edge: int) -> str:
-    return f'"line":{{"edge":{edge}}},'
 
 
 INDENTED = JsonLayout(
@@ -124,8 +124,10 @@ INDENTED = JsonLayout(
     pair=_indented_pair,
     whole_pair=_indented_whole_pair,
     interval=_indented_interval,
-    ray=_indented_ray,
-    line=_indented_line,
+    ray_from='          "ray": {\n            "from": {\n              "vertex": %d\n'
+    '            },\n            "through": {\n              "vertex": ',
+    ray_through="%d\n            }\n          },\n",
+    line='          "line": {\n            "edge": %d\n          },\n',
     close="\n    }",
 )
 COMPACT = JsonLayout(
@@ -136,7 +138,8 @@ COMPACT = JsonLayout(
     pair=_compact_pair,
     whole_pair=_compact_whole_pair,
     interval=_compact_interval,
-    ray=_compact_ray,
-    line=_compact_line,
+    ray_from='"ray":{"from":{"vertex":%d},"through":{"vertex":',
+    ray_through="%d}},",
+    line='"line":{"edge":%d},',
     close="}",
 )

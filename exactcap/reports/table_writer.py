@@ -41,6 +41,10 @@ def _immobilizing(kind_type: int, kind: int) -> bool:
     return kind_type == 1 or (kind == 0 and kind_type == 2)
 
 
+#: The names of the nearest point, at ``at_apex`` (False, True).
+_NEAREST = np.array(["perpendicular", "apex"], dtype=object)
+
+
 def _float_text(value: float) -> str:
     """A float as ``json.dumps`` writes it; ``null`` where exactcap's JSON has no float."""
     return repr(value) if math.isfinite(value) else "null"
@@ -57,6 +61,11 @@ class JsonPieces:
         self.vertex_array = np.array(self.vertex, dtype=object)
         self.point_array = np.array(self.point, dtype=object)
         self.edge_array = np.array(self.edge, dtype=object)
+        #: where ``D*`` is attained, by user vertex (rays) and user edge (lines)
+        users, edges = range(max(texts.user) + 1), range(max(texts.user_edge) + 1)
+        self.ray_from = np.array([layout.ray_from % user for user in users], dtype=object)
+        self.ray_through = np.array([layout.ray_through % user for user in users], dtype=object)
+        self.line = np.array([layout.line % edge for edge in edges] or [""], dtype=object)
         self.head = {
             (kind_type, kind): layout.head
             % (
@@ -127,10 +136,13 @@ def _json_row(row: Row, pieces: JsonPieces) -> str:
     if interval is None:
         return text + layout.close
     hi2, hi, width, endpoint, attained, nearest = interval
-    where = layout.ray(*attained) if len(attained) == 2 else layout.line(*attained)
+    if len(attained) == 2:
+        where = pieces.ray_from[attained[0]], pieces.ray_through[attained[1]]
+    else:
+        where = pieces.line[attained[0]], ""
     return text + layout.interval(
         distance_squared, hi2, distance_text, _float_text(hi), _float_text(width), endpoint,
-        where, nearest,
+        *where, nearest,
     )  # fmt: skip
 
 
@@ -153,12 +165,12 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
     if intervals is None:
         return list(map(layout.whole_pair, *columns))
     on_ray = intervals.ray_from >= 0
-    where = np.empty(len(on_ray), dtype=object)
-    where[on_ray] = list(
-        map(layout.ray, intervals.ray_from[on_ray].tolist(), intervals.ray_through[on_ray].tolist())
+    where = np.where(
+        on_ray,
+        pieces.ray_from[np.maximum(intervals.ray_from, 0)],
+        pieces.line[np.maximum(intervals.line, 0)],
     )
-    where[~on_ray] = list(map(layout.line, intervals.line[~on_ray].tolist()))
-    nearest = np.where(intervals.at_apex, "apex", "perpendicular").tolist()
+    where_end = np.where(on_ray, pieces.ray_through[np.maximum(intervals.ray_through, 0)], "")
     closing = map(
         layout.interval,
         group.squared,
@@ -168,7 +180,8 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
         map(repr, intervals.width.tolist()),
         intervals.endpoint.tolist(),
         where.tolist(),
-        nearest,
+        where_end.tolist(),
+        _NEAREST[intervals.at_apex.astype(np.intp)].tolist(),
     )
     return list(map(str.__add__, map(layout.pair, *columns), closing))
 
