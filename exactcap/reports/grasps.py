@@ -269,13 +269,13 @@ def write_analysis_json(
     def fallback(row: int) -> str:
         return json_fallback(grasp_document(table.grasp(ring, row)))
 
-    separator = ""
     rows, pieces = TableRows(texts, table), JsonPieces(texts, INDENTED)
     total = len(table) if limit is None else min(limit, len(table))
     with task("writing JSON (grasps)", total) as advance:
-        for block in json_texts(rows, pieces, fallback, limit):
-            write(separator + ",\n".join(block))
-            separator = ",\n"
+        for number, block in enumerate(json_texts(rows, pieces, fallback, limit)):
+            if number:  # written apart: a block's text is megabytes, not copied again
+                write(",\n")
+            write(",\n".join(block))
             advance(len(block))
     write("\n  ]" + text[cut + 2 :])
 
@@ -337,7 +337,8 @@ def write_analysis_jsonl(
             return compact_dumps(grasp_document(table.grasp(ring, row)))
 
         for block in json_texts(TableRows(texts, table), pieces, fallback):
-            write("\n".join(block) + "\n")
+            write("\n".join(block))  # the newline apart: not a copy of the block's text
+            write("\n")
         for kind, by_type in count_grasps([table], include_stretching, types).items():
             for grasp_type, count in by_type.items():
                 counts[kind][grasp_type] += count
