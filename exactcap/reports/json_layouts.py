@@ -25,6 +25,7 @@ class JsonLayout:
     vertex: str  # a vertex feature: %d its user index
     edge: str  # an edge feature: %d its user index
     point: str  # an exact point: %s x, %s y
+    foot: Callable[[str, str], str]  # (x, y): ``point`` laid out per row, for feet on edges
     head: str  # %d type, %s kind, %s immobilizing, up to the first feature
     #: (head, first feature, second feature, first finger, second finger, distance_squared,
     #: distance): a grasp up to its distance
@@ -39,6 +40,10 @@ class JsonLayout:
     ray_through: str  # the rest of the ray: %d its second vertex
     line: str  # where D* is attained, a line: %d its edge
     close: str  # closes a grasp without interval
+
+
+def _indented_foot(x: str, y: str) -> str:
+    return f'        [\n          "{x}",\n          "{y}"\n        ]'
 
 
 def _indented_pair(
@@ -77,6 +82,10 @@ def _indented_interval(
         f'            "vertex": {endpoint}\n          }},\n{where}{where_end}'
         f'          "nearest": "{nearest}"\n        }}\n      }}\n    }}'
     )
+
+
+def _compact_foot(x: str, y: str) -> str:
+    return f'["{x}","{y}"]'
 
 
 def _compact_pair(
@@ -119,6 +128,7 @@ INDENTED = JsonLayout(
     vertex='        {\n          "vertex": %d\n        }',
     edge='        {\n          "edge": %d\n        }',
     point='        [\n          "%s",\n          "%s"\n        ]',
+    foot=_indented_foot,
     head='    {\n      "type": %d,\n      "kind": "%s",\n      "immobilizing": %s,\n'
     '      "features": [\n',
     pair=_indented_pair,
@@ -134,6 +144,7 @@ COMPACT = JsonLayout(
     vertex='{"vertex":%d}',
     edge='{"edge":%d}',
     point='["%s","%s"]',
+    foot=_compact_foot,
     head='{"type":%d,"kind":"%s","immobilizing":%s,"features":[',
     pair=_compact_pair,
     whole_pair=_compact_whole_pair,

@@ -161,8 +161,8 @@ class IntervalColumns:
 class ColumnGroup:
     """Decided rows of one shape (0: two vertices, 1: vertex ``first``, edge ``second``;
     ring indices), by column: positions in the block, types, kinds, exact texts of the
-    squared distance (and of the foot on the edge, shape 1), the correctly rounded distance,
-    and the intervals (None: no row of the group has one)."""
+    squared distance (and of the foot on the edge, shape 1: its x texts and its y texts),
+    the correctly rounded distance, and the intervals (None: no row of the group has one)."""
 
     shape: int
     positions: np.ndarray
@@ -172,7 +172,7 @@ class ColumnGroup:
     seconds: np.ndarray
     squared: list[str]
     distances: np.ndarray
-    feet: list[tuple[str, str]] | None
+    feet: tuple[list[str], list[str]] | None
     intervals: IntervalColumns | None
 
     def rows(self) -> list[Row]:
@@ -185,7 +185,7 @@ class ColumnGroup:
                 columns.hi2, columns.hi.tolist(), columns.width.tolist(),
                 columns.endpoint.tolist(), columns.attained(), columns.nearest(), strict=True,
             )  # fmt: skip
-        feet = repeat(None, count) if self.feet is None else self.feet
+        feet: Any = repeat(None, count) if self.feet is None else zip(*self.feet, strict=True)
         return list(
             zip(
                 repeat(self.shape, count), self.types.tolist(), self.kinds.tolist(),
@@ -265,12 +265,9 @@ def _group(
     else:
         squared = _square_texts(low_c, low_l)
         along = (wx * ex + wy * ey)[kept]
-        feet = list(
-            zip(
-                _foot_texts(ax[kept], ex[kept], along, low_l),
-                _foot_texts(ay[kept], ey[kept], along, low_l),
-                strict=True,
-            )
+        feet = (
+            _foot_texts(ax[kept], ex[kept], along, low_l),
+            _foot_texts(ay[kept], ey[kept], along, low_l),
         )
     return ColumnGroup(
         code, part[kept], table.type[index[kept]], table.kind[index[kept]], m[kept],

@@ -158,7 +158,7 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
         second_points = pieces.point_array[group.seconds].tolist()
     else:
         seconds = pieces.edge_array[group.seconds].tolist()
-        second_points = list(map(layout.point.__mod__, group.feet))
+        second_points = list(map(layout.foot, *group.feet))
     lo = list(map(repr, group.distances.tolist()))
     columns = (heads, firsts, seconds, first_points, second_points, group.squared, lo)
     intervals = group.intervals
