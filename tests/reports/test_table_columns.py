@@ -36,9 +36,11 @@ def compare(polygon: Polygon) -> tuple[int, int]:
 
 
 def test_a_random_star_is_computed_by_columns() -> None:
+    """Every row meant for the columns stays there: the floats the rounding test leaves
+    undecided (about 1 in 100, a few percent of the rows) are rounded exactly in place."""
     computed, meant = compare(Polygon(random_star_polygon(300, seed=5)))
     assert meant > 5000
-    assert computed > 0.97 * meant if EXTENDED else computed == 0
+    assert computed == meant if EXTENDED else computed == 0
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
