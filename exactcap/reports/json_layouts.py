@@ -6,8 +6,10 @@
 ``ray_through``, ``line``) are ``%`` templates, filled once per ring vertex or edge;
 the per-row parts are functions built on f-strings, which CPython lays out two to three
 times faster than ``%`` (a measured 0.43 us against 1.05 us for a grasp's first part), for
-the millions of rows of a large analysis. The tests compare both layouts with ``json.dumps``
-of the grasp documents byte for byte.
+the millions of rows of a large analysis. A grasp with an interval is one f-string too:
+laid out as its first part, its interval and their sum it took 1.7-1.8 us, as one 0.9-1.3
+us. The tests compare both layouts with ``json.dumps`` of the grasp documents byte for
+byte.
 """
 
 from __future__ import annotations
@@ -28,31 +30,22 @@ class JsonLayout:
     foot: Callable[[str, str], str]  # (x, y): ``point`` laid out per row, for feet on edges
     head: str  # %d type, %s kind, %s immobilizing, up to the first feature
     #: (head, first feature, second feature, first finger, second finger, distance_squared,
-    #: distance): a grasp up to its distance
-    pair: Callable[[str, str, str, str, str, str, str], str]
-    #: the same arguments: a whole grasp without interval (``pair`` and ``close``)
+    #: distance): a whole grasp without interval
     whole_pair: Callable[[str, str, str, str, str, str, str], str]
-    #: (lo2, hi2, lo, hi, width, endpoint, where, where_end, nearest): the interval,
-    #: closing the grasp; ``where + where_end`` says where ``D*`` is attained: ``ray_from``
+    #: the same arguments, then (hi2, hi, width, endpoint, where, where_end, nearest): a
+    #: whole grasp with its interval (``lo_squared`` is ``distance_squared``, ``lo`` is
+    #: ``distance``); ``where + where_end`` says where ``D*`` is attained: ``ray_from``
     #: and ``ray_through`` filled, or ``line`` filled and ``""``
-    interval: Callable[[str, str, str, str, str, int, str, str, str], str]
+    whole_interval: Callable[
+        [str, str, str, str, str, str, str, str, str, str, int, str, str, str], str
+    ]
     ray_from: str  # where D* is attained, a ray: %d its first vertex, up to the second
     ray_through: str  # the rest of the ray: %d its second vertex
     line: str  # where D* is attained, a line: %d its edge
-    close: str  # closes a grasp without interval
 
 
 def _indented_foot(x: str, y: str) -> str:
     return f'        [\n          "{x}",\n          "{y}"\n        ]'
-
-
-def _indented_pair(
-    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
-) -> str:
-    return (
-        f'{head}{first},\n{second}\n      ],\n      "fingers": [\n{p},\n{q}\n      ],\n'
-        f'      "distance_squared": "{squared}",\n      "distance": {distance}'
-    )
 
 
 def _indented_whole_pair(
@@ -64,10 +57,15 @@ def _indented_whole_pair(
     )
 
 
-def _indented_interval(
-    lo2: str,
+def _indented_whole_interval(
+    head: str,
+    first: str,
+    second: str,
+    p: str,
+    q: str,
+    squared: str,
+    distance: str,
     hi2: str,
-    lo: str,
     hi: str,
     width: str,
     endpoint: int,
@@ -76,8 +74,10 @@ def _indented_interval(
     nearest: str,
 ) -> str:
     return (
-        f',\n      "interval": {{\n        "lo_squared": "{lo2}",\n'
-        f'        "hi_squared": "{hi2}",\n        "lo": {lo},\n        "hi": {hi},\n'
+        f'{head}{first},\n{second}\n      ],\n      "fingers": [\n{p},\n{q}\n      ],\n'
+        f'      "distance_squared": "{squared}",\n      "distance": {distance},\n'
+        f'      "interval": {{\n        "lo_squared": "{squared}",\n'
+        f'        "hi_squared": "{hi2}",\n        "lo": {distance},\n        "hi": {hi},\n'
         f'        "width": {width},\n        "attained": {{\n          "endpoint": {{\n'
         f'            "vertex": {endpoint}\n          }},\n{where}{where_end}'
         f'          "nearest": "{nearest}"\n        }}\n      }}\n    }}'
@@ -86,15 +86,6 @@ def _indented_interval(
 
 def _compact_foot(x: str, y: str) -> str:
     return f'["{x}","{y}"]'
-
-
-def _compact_pair(
-    head: str, first: str, second: str, p: str, q: str, squared: str, distance: str
-) -> str:
-    return (
-        f'{head}{first},{second}],"fingers":[{p},{q}],"distance_squared":"{squared}",'
-        f'"distance":{distance}'
-    )
 
 
 def _compact_whole_pair(
@@ -106,10 +97,15 @@ def _compact_whole_pair(
     )
 
 
-def _compact_interval(
-    lo2: str,
+def _compact_whole_interval(
+    head: str,
+    first: str,
+    second: str,
+    p: str,
+    q: str,
+    squared: str,
+    distance: str,
     hi2: str,
-    lo: str,
     hi: str,
     width: str,
     endpoint: int,
@@ -118,9 +114,10 @@ def _compact_interval(
     nearest: str,
 ) -> str:
     return (
-        f',"interval":{{"lo_squared":"{lo2}","hi_squared":"{hi2}","lo":{lo},"hi":{hi},'
-        f'"width":{width},"attained":{{"endpoint":{{"vertex":{endpoint}}},{where}{where_end}'
-        f'"nearest":"{nearest}"}}}}}}'
+        f'{head}{first},{second}],"fingers":[{p},{q}],"distance_squared":"{squared}",'
+        f'"distance":{distance},"interval":{{"lo_squared":"{squared}","hi_squared":"{hi2}",'
+        f'"lo":{distance},"hi":{hi},"width":{width},"attained":{{"endpoint":{{"vertex":'
+        f'{endpoint}}},{where}{where_end}"nearest":"{nearest}"}}}}}}'
     )
 
 
@@ -131,14 +128,12 @@ INDENTED = JsonLayout(
     foot=_indented_foot,
     head='    {\n      "type": %d,\n      "kind": "%s",\n      "immobilizing": %s,\n'
     '      "features": [\n',
-    pair=_indented_pair,
     whole_pair=_indented_whole_pair,
-    interval=_indented_interval,
+    whole_interval=_indented_whole_interval,
     ray_from='          "ray": {\n            "from": {\n              "vertex": %d\n'
     '            },\n            "through": {\n              "vertex": ',
     ray_through="%d\n            }\n          },\n",
     line='          "line": {\n            "edge": %d\n          },\n',
-    close="\n    }",
 )
 COMPACT = JsonLayout(
     vertex='{"vertex":%d}',
@@ -146,11 +141,9 @@ COMPACT = JsonLayout(
     point='["%s","%s"]',
     foot=_compact_foot,
     head='{"type":%d,"kind":"%s","immobilizing":%s,"features":[',
-    pair=_compact_pair,
     whole_pair=_compact_whole_pair,
-    interval=_compact_interval,
+    whole_interval=_compact_whole_interval,
     ray_from='"ray":{"from":{"vertex":%d},"through":{"vertex":',
     ray_through="%d}},",
     line='"line":{"edge":%d},',
-    close="}",
 )

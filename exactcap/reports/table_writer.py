@@ -130,20 +130,17 @@ def _json_row(row: Row, pieces: JsonPieces) -> str:
         features = (pieces.vertex[first], pieces.edge[second])
         fingers = (pieces.point[first], layout.point % foot)
     distance_text = _float_text(distance)
-    text = layout.pair(
-        pieces.head[kind_type, kind], *features, *fingers, distance_squared, distance_text
-    )
+    texts = (pieces.head[kind_type, kind], *features, *fingers, distance_squared, distance_text)
     if interval is None:
-        return text + layout.close
+        return layout.whole_pair(*texts)
     hi2, hi, width, endpoint, attained, nearest = interval
     if len(attained) == 2:
         where = pieces.ray_from[attained[0]], pieces.ray_through[attained[1]]
     else:
         where = pieces.line[attained[0]], ""
-    return text + layout.interval(
-        distance_squared, hi2, distance_text, _float_text(hi), _float_text(width), endpoint,
-        *where, nearest,
-    )  # fmt: skip
+    return layout.whole_interval(
+        *texts, hi2, _float_text(hi), _float_text(width), endpoint, *where, nearest
+    )
 
 
 def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
@@ -171,19 +168,19 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
         pieces.line[np.maximum(intervals.line, 0)],
     )
     where_end = np.where(on_ray, pieces.ray_through[np.maximum(intervals.ray_through, 0)], "")
-    closing = map(
-        layout.interval,
-        group.squared,
-        intervals.hi2,
-        lo,
-        map(repr, intervals.hi.tolist()),
-        map(repr, intervals.width.tolist()),
-        intervals.endpoint.tolist(),
-        where.tolist(),
-        where_end.tolist(),
-        _NEAREST[intervals.at_apex.astype(np.intp)].tolist(),
+    return list(
+        map(
+            layout.whole_interval,
+            *columns,
+            intervals.hi2,
+            map(repr, intervals.hi.tolist()),
+            map(repr, intervals.width.tolist()),
+            intervals.endpoint.tolist(),
+            where.tolist(),
+            where_end.tolist(),
+            _NEAREST[intervals.at_apex.astype(np.intp)].tolist(),
+        )
     )
-    return list(map(str.__add__, map(layout.pair, *columns), closing))
 
 
 # -- text (the cells of the report's tables) -----------------------------------------------
