@@ -60,7 +60,7 @@ from exactcap.cages.disc_chains import (
     point_segment_d2,
 )
 from exactcap.cages.free_space import Triangulation
-from exactcap.cages.merge_tree import exact_order
+from exactcap.cages.merge_tree import exact_order, root_finder
 from exactcap.cages.release import VertexPairCover
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.discs.grown import GrownBoundary
@@ -411,11 +411,7 @@ def escape_levels(
     ring = cover.ring
     parent = list(range(len(cover.node_values)))
 
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
+    find = root_finder(parent)
 
     out: dict[int, tuple[Fraction, tuple[Point, Point] | None]] = {}
     waiting: dict[int, list[int]] = {}

@@ -60,6 +60,7 @@ from exactcap.cages.disc_capture import (
 )
 from exactcap.cages.disc_chains import ArcSamples
 from exactcap.cages.disc_minima import DiscMinimum, local_minima
+from exactcap.cages.merge_tree import root_finder
 from exactcap.discs.grasps import DiscAnalysis
 from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Point
@@ -252,11 +253,7 @@ def first_meetings(
     placed = _placed(cover, order, [levels[k] for k in entries])
     parent = list(range(len(cover.node_values)))
 
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
+    find = root_finder(parent)
 
     tree = _MergeTree(pieces)
     active: dict[int, list[int]] = {}  # class root -> up to two candidates, the diagonal first

@@ -32,7 +32,7 @@ sinks' pending events (smaller lists are merged into larger ones).
 from __future__ import annotations
 
 from array import array
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, MutableSequence, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, overload
@@ -48,6 +48,7 @@ __all__ = [
     "exact_order",
     "ratio_less",
     "ratio_min",
+    "root_finder",
     "sweep_merges",
 ]
 
@@ -137,6 +138,19 @@ def exact_order(values: Sequence[Ratio]) -> list[int]:
     return order
 
 
+def root_finder(parent: MutableSequence[int]) -> Callable[[int], int]:
+    """``find`` of a union-find forest kept in ``parent`` (a root is its own parent), with
+    path halving: amortised almost O(1) a call. The callers link roots themselves."""
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    return find
+
+
 def ratio_less(a: Ratio, b: Ratio) -> bool:
     """Exact ``a < b`` by cross-multiplication (denominators are positive)."""
     return a[0] * b[1] < b[0] * a[1]
@@ -208,11 +222,7 @@ def sweep_merges(
     def deeper_sink(s: int, t: int) -> bool:
         return deeper(sinks[s], sinks[t]) if sinks[s] != sinks[t] else s < t
 
-    def find(x: int) -> int:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
+    find = root_finder(parent)
 
     def settle(level: Ratio) -> None:
         for entries in merging.values():
