@@ -10,7 +10,7 @@ order is the disc analysis's, so the output is deterministic.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from exactcap.arithmetic.rationals import format_rational
@@ -140,16 +140,11 @@ def render_capture_table(analysis: DiscAnalysis, captures: Sequence[DiscCapture]
     """The text table printed after the disc report with ``--global``."""
     if not captures:
         return "\nWhole polygon: no squeezing grasp to bracket.\n"
-    lines = [
-        "",
+    title = (
         "Whole polygon, capture opening d+ of the disc centres (exact bracket "
-        "lower <= d+ <= upper):",
-        f"  {RULE}",
-        _HEADER,
-    ]
-    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
-    for capture in captures:
-        lines += _bracket_lines(analysis, number[id(capture.grasp)], capture, "upper")
+        "lower <= d+ <= upper):"
+    )
+    lines = _table(analysis, captures, title, RULE, "upper")
     lines.append("  (features: c = grown-boundary corner, p = piece, as listed above)")
     return "\n".join(lines) + "\n"
 
@@ -159,22 +154,39 @@ def render_convergence_table(analysis: DiscAnalysis, convergences: Sequence[Disc
     what each end's basin meets; empty when no squeezing grasp is listed."""
     if not convergences:
         return ""
-    lines = [
-        "",
-        "Whole polygon, convergence opening of the disc centres (exact bracket lower <= "
-        "convergence <= upper <= capture's upper):",
-        f"  {CONVERGENCE_RULE}",
-        _HEADER,
-    ]
-    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
-    for convergence in convergences:
-        lines += _bracket_lines(analysis, number[id(convergence.grasp)], convergence, "upper")
+
+    def notes(convergence: DiscCapture) -> list[str]:
         ends = [("lower", convergence.lower), ("upper", convergence.upper)]
         meets = [f"{name} meets {end.meets}" for name, end in ends if end and end.meets]
-        lines.append(f"     {'; '.join(meets)}")
+        out = [f"     {'; '.join(meets)}"]
         if convergence.grasp.interval is None:
-            lines.append(f"     local interval: {LOCAL}")
-    return "\n".join(lines) + "\n"
+            out.append(f"     local interval: {LOCAL}")
+        return out
+
+    title = (
+        "Whole polygon, convergence opening of the disc centres (exact bracket lower <= "
+        "convergence <= upper <= capture's upper):"
+    )
+    return "\n".join(_table(analysis, convergences, title, CONVERGENCE_RULE, "upper", notes)) + "\n"
+
+
+def _table(
+    analysis: DiscAnalysis,
+    brackets: Sequence[DiscCapture],
+    title: str,
+    rule: str,
+    missing: str,
+    notes: Callable[[DiscCapture], list[str]] | None = None,
+) -> list[str]:
+    """A bracket table's lines: title, rule, header, then per bracket its row (numbered as
+    in the report) and its ``notes``."""
+    lines = ["", title, f"  {rule}", _HEADER]
+    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
+    for bracket in brackets:
+        lines += _bracket_lines(analysis, number[id(bracket.grasp)], bracket, missing)
+        if notes is not None:
+            lines += notes(bracket)
+    return lines
 
 
 _HEADER = "  #  features  lower        upper        width     lower^2  upper^2"
@@ -212,14 +224,8 @@ def render_release_table(analysis: DiscAnalysis, releases: Sequence[DiscCapture]
     when no stretching grasp is listed."""
     if not releases:
         return ""
-    lines = [
-        "",
+    title = (
         "Whole polygon, release opening d- of the disc centres of stretching grasps (exact "
-        "bracket lower <= d- <= upper):",
-        f"  {RELEASE_RULE}",
-        _HEADER,
-    ]
-    number = {id(g): k for k, g in enumerate(analysis.grasps, start=1)}
-    for release in releases:
-        lines += _bracket_lines(analysis, number[id(release.grasp)], release, "lower")
-    return "\n".join(lines) + "\n"
+        "bracket lower <= d- <= upper):"
+    )
+    return "\n".join(_table(analysis, releases, title, RELEASE_RULE, "lower")) + "\n"

@@ -47,7 +47,7 @@ from exactcap.cli import main
 from exactcap.discs.grasps import analyse_disc, select_grasps
 from exactcap.discs.grown import grow
 from exactcap.inputs.polygon_files import load_polygon
-from tests.cages.test_disc_capture import STAR10, STAR12, _moved
+from tests.cages.test_disc_capture import MOTIONS, STAR10, STAR12, _moved
 from tests.helpers import NOTCHED_RECTANGLE, ROOT
 
 
@@ -130,13 +130,6 @@ def test_convergence_brackets_are_ordered_below_capture(vertices, radius) -> Non
         assert (lower - capture.lower.squared).sign() <= 0
         assert capture.upper is not None and (upper - capture.upper.squared).sign() <= 0
         assert convergence.lower.meets and convergence.upper.meets
-
-
-MOTIONS = [
-    (Fraction(1), Fraction(0), (Fraction(7, 3), Fraction(-2))),
-    (Fraction(3, 5), Fraction(4, 5), (Fraction(0), Fraction(0))),
-    (Fraction(-5, 13), Fraction(12, 13), (Fraction(1, 2), Fraction(5))),
-]
 
 
 @pytest.mark.parametrize(("cos", "sin", "shift"), MOTIONS)
