@@ -301,7 +301,8 @@ def capture_results(
     return results
 
 
-#: Why an upper end is unknown when the outer polygon was built.
+#: Why a bracket end is unknown although the outer polygon was built: a move onto it is not
+#: free (the capture brackets' upper ends, the release brackets' lower ones).
 NO_MOVE = "a finger's move onto the outer polygon leaves the free space"
 
 

@@ -48,31 +48,24 @@ from exactcap.cages.disc_capture import (
     DEFAULT_ROUNDS,
     DEFAULT_SAMPLES,
     DEFAULT_TOLERANCE,
+    NO_MOVE,
+    BracketRound,
     CaptureEnd,
     DiscCapture,
+    GraspMarks,
     bracket_result,
     d2_to_segment,
     escape_levels,
     locate,
     refinement_rounds,
-    segment_clear,
 )
-from exactcap.cages.disc_chains import (
-    ApproximationError,
-    ArcSamples,
-    GridPolygon,
-    build_inner,
-    build_outer,
-)
+from exactcap.cages.disc_chains import ArcSamples, GridPolygon
 from exactcap.cages.release import VertexPairCover
 from exactcap.discs.grasps import DiscAnalysis, DiscGrasp
 from exactcap.discs.grown import GrownBoundary
 from exactcap.geometry.polygon import Point
 
 __all__ = ["disc_releases", "stretching_grasps"]
-
-#: Why a lower end is 0: no straight move onto the outer polygon was certified free.
-NO_MOVE = "a finger's move onto the outer polygon leaves the free space"
 
 
 def stretching_grasps(analysis: DiscAnalysis) -> list[DiscGrasp]:
@@ -95,31 +88,19 @@ def disc_releases(
     grasps = stretching_grasps(analysis)
     if not grasps:
         return []
-    clear: list[bool] | None = None
+    marks = GraspMarks(boundary, grasps)  # type-1 grasps: their corners, no feet
 
     def one_round(samples: ArcSamples, round_number: int) -> list[DiscCapture]:
-        nonlocal clear
-        try:
-            inner: GridPolygon | None = build_inner(boundary, samples)
-        except ApproximationError:
-            inner = None  # the upper end falls back to |g|, always an upper bound
-        reason: str | None = None
-        try:
-            outer: GridPolygon | None = build_outer(boundary, samples, {})
-        except ApproximationError as error:
-            outer, reason = None, str(error)
-        if outer is not None and clear is None:
-            clear = [_moves_clear(boundary, grasp, outer) for grasp in grasps]
-        uppers = (
-            _upper_ends(inner, grasps)
-            if inner is not None
-            else [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
-        )
-        lowers = _lower_ends(boundary, outer, grasps, clear or []) if outer else None
+        polygons = BracketRound(marks, samples)  # its covers are for squeezing: not built
+        if polygons.inner is not None:
+            uppers = _upper_ends(polygons.inner, grasps)
+        else:  # the upper end falls back to |g|, always an upper bound
+            uppers = [CaptureEnd(g.distance2, "grasp", None) for g in grasps]
+        lowers = _lower_ends(boundary, polygons, grasps) if polygons.outer else None
         results = []
         for index, grasp in enumerate(grasps):
             lower = None if lowers is None else lowers[index]
-            why = None if lower is not None else reason or NO_MOVE
+            why = None if lower is not None else polygons.reason or NO_MOVE
             if lower is None:
                 lower = CaptureEnd(boundary.tower(0), "nothing", None)
             result = bracket_result(
@@ -173,33 +154,18 @@ def _upper_ends(inner: GridPolygon, grasps: Sequence[DiscGrasp]) -> list[Capture
     return out
 
 
-def _moved(outer: GridPolygon, grasp: DiscGrasp) -> tuple[Point, Point]:
-    """``g'``: the outer polygon's points at the grasp's two corners."""
-    return (
-        outer.user_point(outer.marks[("corner", grasp.first)]),
-        outer.user_point(outer.marks[("corner", grasp.second)]),
-    )
-
-
-def _moves_clear(boundary: GrownBoundary, grasp: DiscGrasp, outer: GridPolygon) -> bool:
-    first, second = _moved(outer, grasp)
-    return segment_clear(boundary, grasp.fingers[0], first) and segment_clear(
-        boundary, grasp.fingers[1], second
-    )
-
-
 def _lower_ends(
-    boundary: GrownBoundary,
-    outer: GridPolygon,
-    grasps: Sequence[DiscGrasp],
-    clear: Sequence[bool],
+    boundary: GrownBoundary, polygons: BracketRound, grasps: Sequence[DiscGrasp]
 ) -> list[CaptureEnd | None]:
-    """``min(s, R_O(v*'))`` per grasp whose moves are clear, else None (module docstring)."""
-    cover = VertexPairCover(outer.polygon.ring)
-    moved = [_moved(outer, grasp) for grasp in grasps]
+    """``min(s, R_O(v*'))`` per grasp whose moves onto the outer polygon's corners are
+    clear, else None (module docstring)."""
+    assert polygons.outer is not None
+    cover = VertexPairCover(polygons.outer.polygon.ring)
+    moved = polygons.moved
     nodes = [_gradient_node(cover, *pair) for pair in moved]
     levels = escape_levels(cover, nodes, descending=True)
     tower = boundary.tower
+    clear = polygons.marks.clear or []
     out: list[CaptureEnd | None] = []
     for index, grasp in enumerate(grasps):
         if not clear[index]:

@@ -40,8 +40,9 @@ from fractions import Fraction
 import pytest
 
 from exactcap import Polygon, analyse
-from exactcap.cages import disc_release
-from exactcap.cages.disc_release import NO_MOVE, disc_releases, stretching_grasps
+from exactcap.cages import disc_capture
+from exactcap.cages.disc_capture import NO_MOVE
+from exactcap.cages.disc_release import disc_releases, stretching_grasps
 from exactcap.cages.release import StretchingSink, release_openings
 from exactcap.discs.grasps import analyse_disc
 from tests.cages.test_disc_capture import MOTIONS, _moved
@@ -137,7 +138,8 @@ def test_brackets_are_invariant_under_rigid_motions(cos, sin, shift) -> None:
 def test_a_move_that_leaves_the_free_space_gives_the_trivial_lower_end(monkeypatch) -> None:
     """Without a certified move onto the outer polygon the lower end is 0 (d- >= 0 always)
     and the reason is given; the upper end stands."""
-    monkeypatch.setattr(disc_release, "segment_clear", lambda *args: False)
+    # the moves are checked where every bracket's are: GraspMarks.check_moves
+    monkeypatch.setattr(disc_capture, "segment_clear", lambda *args: False)
     (release,) = disc_releases(analyse_disc(Polygon(DOVETAIL), Fraction(1, 10)), max_rounds=1)
     assert release.lower.squared.sign() == 0 and release.lower.attained_by == "nothing"
     assert release.reason == NO_MOVE and not release.converged
