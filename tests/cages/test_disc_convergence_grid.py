@@ -31,20 +31,19 @@ from fractions import Fraction
 
 import pytest
 
-from benchmarks.polygons import random_star_polygon
 from exactcap import Polygon
 from exactcap.cages.disc_convergence import disc_brackets
 from exactcap.cages.disc_minima import local_minima
 from exactcap.discs.grasps import analyse_disc
-from exactcap.errors import PolygonError
 from tests.cages.test_disc_escape_grid import (
     ALLOWANCE,
+    RADII,
     SPACING,
-    STAR_SIZE,
     STARS,
     Tally,
     _d2,
     _example,
+    over_stars,
 )
 from tests.disc_escape_grid import DiscEscapeGrid
 
@@ -141,15 +140,7 @@ def test_bundled_examples_converge_between_the_bracket_ends() -> None:
 def test_random_stars_converge_between_the_bracket_ends() -> None:
     """Last counted: 29 grasps, all with joined starts, 23 checked on both sides, 4
     converging below capture."""
-    total = Counts()
-    for (n, seed), radius in itertools.product(STARS[:4], [Fraction(1, 10), Fraction(1, 2)]):
-        vertices = random_star_polygon(n, seed, radius=STAR_SIZE)
-        try:
-            tally = convergence_check(vertices, radius)
-        except PolygonError as error:
-            total.cases.append(f"star({n}, {seed}) r={radius}: skipped ({error})")
-            continue
-        total.add(tally, f"star({n}, {seed}) r={radius}")
+    total = over_stars(convergence_check, STARS[:4], RADII, Counts())
     print(total.summary())  # shown with -s
     assert total.grasps >= 20 and total.upper >= total.grasps - 2, total.summary()
     assert 2 * total.both >= total.grasps and total.below >= 2, total.summary()

@@ -184,17 +184,23 @@ def test_bundled_examples_escape_between_the_bracket_ends() -> None:
     assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
 
 
-def test_random_stars_escape_between_the_bracket_ends() -> None:
-    """Random stars (10 to 14 integer vertices at 2..8 from the origin) at r = 1/10, 1/2."""
-    total = Tally()
-    for (n, seed), radius in itertools.product(STARS, RADII):
+def over_stars(check, stars, radii, total: Tally) -> Tally:
+    """``total`` with ``check(vertices, radius)`` added for each random star ``(n, seed)``
+    and radius; a star whose grown boundary touches itself is skipped and said so."""
+    for (n, seed), radius in itertools.product(stars, radii):
         vertices = random_star_polygon(n, seed, radius=STAR_SIZE)
         try:
-            tally = grid_check(vertices, radius)
+            tally = check(vertices, radius)
         except PolygonError as error:
             total.cases.append(f"star({n}, {seed}) r={radius}: skipped ({error})")
             continue
         total.add(tally, f"star({n}, {seed}) r={radius}")
+    return total
+
+
+def test_random_stars_escape_between_the_bracket_ends() -> None:
+    """Random stars (10 to 14 integer vertices at 2..8 from the origin) at r = 1/10, 1/2."""
+    total = over_stars(grid_check, STARS, RADII, Tally())
     print(total.summary())  # shown with -s
     assert total.grasps >= 20 and 3 * total.both >= 2 * total.grasps, total.summary()
 
