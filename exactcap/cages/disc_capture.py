@@ -271,6 +271,12 @@ class BracketRound:
         return [self.marks.moved(self.outer, k) for k in range(len(self.marks.grasps))]
 
     @functools.cached_property
+    def moved_openings(self) -> list[Surd]:
+        """``|g'|^2`` for every grasp's :attr:`moved` (user units, exactly)."""
+        tower = self.marks.boundary.tower
+        return [tower((px - qx) ** 2 + (py - qy) ** 2) for (px, py), (qx, qy) in self.moved]
+
+    @functools.cached_property
     def outer_pieces(self) -> list[int]:
         """The outer cover's piece holding each grasp's ``g'``. O(m) a grasp."""
         cover = self.outer_cover
@@ -383,10 +389,9 @@ def _upper_ends(bracket_round: BracketRound, indices: Sequence[int]) -> list[Cap
             out.append(None)
             continue
         grasp, moved = marks.grasps[index], bracket_round.moved[index]
-        (px, py), (qx, qy) = moved
         candidates = [
             CaptureEnd(grasp.distance2, "grasp", None),
-            CaptureEnd(tower((px - qx) ** 2 + (py - qy) ** 2), "moved grasp", moved),
+            CaptureEnd(bracket_round.moved_openings[index], "moved grasp", moved),
         ]
         value, fingers = levels[piece]
         candidates.append(CaptureEnd(tower(value), "escape", fingers))

@@ -185,8 +185,7 @@ def _upper_ends(
     slot = {i: k for k, i in enumerate(usable)}
     levels, moved_more = [], []
     for i in usable:
-        (px, py), (qx, qy) = bracket_round.moved[i]
-        opening, moved_opening = minima[strict[i]].distance2, tower((px - qx) ** 2 + (py - qy) ** 2)
+        opening, moved_opening = minima[strict[i]].distance2, bracket_round.moved_openings[i]
         moved_more.append((moved_opening - opening).sign() > 0)
         levels.append(moved_opening if moved_more[-1] else opening)
     cover = bracket_round.outer_cover
