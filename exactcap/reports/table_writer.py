@@ -15,6 +15,7 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
+from exactcap.reports.float_texts import float_reprs
 from exactcap.reports.json_layouts import COMPACT, INDENTED, JsonLayout
 from exactcap.reports.table_columns import ColumnGroup, computed_groups, computed_rows
 from exactcap.reports.table_rows import (
@@ -106,7 +107,7 @@ def json_texts(
                     pieces.point_array[firsts].tolist(),
                     pieces.point_array[seconds].tolist(),
                     map(str, squares.tolist()),
-                    map(repr, distances.tolist()),
+                    float_reprs(distances),
                 )
             )
             filled[plain] = True
@@ -156,7 +157,7 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
     else:
         seconds = pieces.edge_array[group.seconds].tolist()
         second_points = list(map(layout.foot, *group.feet))
-    lo = list(map(repr, group.distances.tolist()))
+    lo = float_reprs(group.distances)
     columns = (heads, firsts, seconds, first_points, second_points, group.squared, lo)
     intervals = group.intervals
     if intervals is None:
@@ -173,8 +174,8 @@ def _json_group(group: ColumnGroup, pieces: JsonPieces) -> list[str]:
             layout.whole_interval,
             *columns,
             intervals.hi2,
-            map(repr, intervals.hi.tolist()),
-            map(repr, intervals.width.tolist()),
+            float_reprs(intervals.hi),
+            float_reprs(intervals.width),
             intervals.endpoint.tolist(),
             where.tolist(),
             where_end.tolist(),
