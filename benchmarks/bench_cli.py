@@ -1,7 +1,7 @@
 """What a user runs against the library call it wraps: CPU time and peak memory, per n.
 
 Usage: ``python -m benchmarks.bench_cli [--sizes 200 600 2000 10000] [--repeat 3]
-[--only analyse-json check ...] [--disc-up-to 200] [--global-up-to 800]``
+[--repeat-large 1] [--only analyse-json check ...] [--disc-up-to 200] [--global-up-to 800]``
 
 For random star polygons (``benchmarks.polygons.random_star_polygon``, seed 1, coordinates
 up to 10^6) each command runs as a fresh process, ``python -m exactcap.cli ...`` with its
@@ -14,7 +14,9 @@ analyse variants and ``check``, ``analyse_disc`` for ``--radius``, ``analyse`` p
 being a command: reading, writing, start-up), ``cli/analyse`` (against the plain API
 analysis, the yardstick of the performance issue) and the peak memory. At n = 10^4 only
 types 1 and 2 are searched (``--types 1,2``). Times are the best of ``--repeat`` runs
-(one at n >= 2000); on a shared machine compare rows of one run, not runs. The package's
+(``--repeat-large`` at n >= 2000, default one), taken in turn (the command, its library
+call, the plain analysis, the command again, ...), so that on a shared machine whose speed
+drifts each ratio compares runs seconds apart; compare rows of one run, not runs. The package's
 bytecode is compiled first (``compileall``), as ``pip install`` leaves an installed package,
 so that no command counts compiling exactcap's sources (with ``PYTHONDONTWRITEBYTECODE``
 set, an uncompiled source tree would be compiled again by every process: ~0.1 s).
@@ -87,8 +89,8 @@ def cli_run(command: list[str]) -> tuple[float, float]:
     return float(cpu), int(peak) / 1024
 
 
-def api_time(kind: str, path: Path, types: frozenset[int] | None, repeat: int) -> float:
-    """CPU seconds of the library call a command wraps, best of ``repeat``."""
+def api_job(kind: str, path: Path, types: frozenset[int] | None) -> Callable[[], object]:
+    """The library call a command wraps, on the polygon of ``path`` (loaded here, once)."""
     from exactcap import analyse
     from exactcap.inputs.polygon_files import load_polygon
 
@@ -109,16 +111,44 @@ def api_time(kind: str, path: Path, types: frozenset[int] | None, repeat: int) -
 
         return global_results(analyse(polygon, types=types))
 
-    return best_of(job, repeat)
+    return job
 
 
-def best_of(job: Callable[[], object], repeat: int) -> float:
-    best = math.inf
+def cpu_seconds(job: Callable[[], object]) -> float:
+    """CPU seconds of one call of ``job`` in this process."""
+    start = time.process_time()
+    job()
+    return time.process_time() - start
+
+
+@dataclass(frozen=True)
+class Measured:
+    """Best-of-``repeat`` CPU seconds of a command, its library call and plain analysis,
+    measured in turn (command, call, analysis, command, ...), and the command's peak MiB."""
+
+    cli: float
+    api: float
+    plain: float
+    peak: float
+
+
+def measure(
+    command: list[str], kind: str, path: Path, types: frozenset[int] | None, repeat: int
+) -> Measured:
+    """Run the command, its library call and the plain analysis in turn, ``repeat`` times:
+    on a shared machine whose speed drifts, each ratio compares runs seconds apart."""
+    api, plain = api_job(kind, path, types), api_job("analyse", path, types)
+    cli_runs, api_runs, plain_runs = [], [], []
     for _ in range(repeat):
-        start = time.process_time()
-        job()
-        best = min(best, time.process_time() - start)
-    return best
+        cli_runs.append(cli_run(command))
+        api_runs.append(cpu_seconds(api))
+        plain_runs.append(api_runs[-1] if kind == "analyse" else cpu_seconds(plain))
+    return Measured(
+        cli=min(cpu for cpu, _ in cli_runs),
+        api=min(api_runs),
+        plain=min(plain_runs),
+        peak=max(memory for _, memory in cli_runs),
+    )
 
 
 def polygon_file(folder: Path, n: int) -> Path:
@@ -132,6 +162,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[200, 600, 2000, 10000])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat-large", type=int, default=1, help="repeats at n >= 2000")
     parser.add_argument("--only", nargs="+", choices=[job.name for job in JOBS])
     parser.add_argument("--disc-up-to", type=int, default=200, help="largest n for --radius")
     parser.add_argument("--global-up-to", type=int, default=800, help="largest n for --global")
@@ -154,8 +185,7 @@ def main() -> None:
             path = polygon_file(Path(folder), n)
             types = frozenset({1, 2}) if n >= 10000 else None
             extra = ("--types", "1,2") if types else ()
-            repeat = arguments.repeat if n < 2000 else 1
-            plain = api_time("analyse", path, types, repeat)
+            repeat = arguments.repeat if n < 2000 else arguments.repeat_large
             for job in jobs:
                 if n > limits.get(job.api, math.inf):
                     continue
@@ -163,13 +193,10 @@ def main() -> None:
                 if job.api == "check":
                     command[3] = "check"
                 command += [*job.arguments, *extra]
-                runs = [cli_run(command) for _ in range(repeat)]
-                cli = min(cpu for cpu, _ in runs)
-                peak = max(memory for _, memory in runs)
-                api = plain if job.api == "analyse" else api_time(job.api, path, types, repeat)
+                got = measure(command, job.api, path, types, repeat)
                 print(
-                    f"{n:>6} {job.name:<14} {cli:>8.2f} {api:>8.3f} {cli / api:>8.1f} "
-                    f"{cli / plain:>12.1f} {peak:>9.0f}",
+                    f"{n:>6} {job.name:<14} {got.cli:>8.2f} {got.api:>8.3f} "
+                    f"{got.cli / got.api:>8.1f} {got.cli / got.plain:>12.1f} {got.peak:>9.0f}",
                     flush=True,
                 )
 
