@@ -61,6 +61,7 @@ JOBS = (
     Job("check", (), "check"),
     Job("radius", ("--radius", str(RADIUS)), "disc"),
     Job("global", ("--global",), "global"),
+    Job("global-json", ("--global", "--json"), "global"),
 )
 
 

@@ -108,8 +108,7 @@ def add_parser(commands: Commands) -> argparse.ArgumentParser:
 def run(arguments: argparse.Namespace) -> int:
     """Analyse one polygon: point fingers (exact or the float twin) or disc fingers."""
     from exactcap.grasps.analysis import analyse
-    from exactcap.reports.formatting import dumps
-    from exactcap.reports.grasps import analysis_document, write_analysis_json, write_report
+    from exactcap.reports.grasps import write_analysis_json, write_report
 
     radius = arguments.radius
     if arguments.global_openings and arguments.engine == "float":
@@ -155,13 +154,8 @@ def run(arguments: argparse.Namespace) -> int:
         from exactcap.cages.analysis import global_results
 
         results = global_results(analysis)
-    if arguments.json and results is None:
-        write_analysis_json(analysis, sys.stdout.write, limit)
-    elif arguments.json:
-        document = analysis_document(analysis, results)
-        if limit is not None:
-            document["grasps"] = document["grasps"][:limit]
-        sys.stdout.write(dumps(document))
+    if arguments.json:
+        write_analysis_json(analysis, sys.stdout.write, limit, results)
     else:
         write_report(analysis, sys.stdout.write, results, limit)
     return EXIT_OK

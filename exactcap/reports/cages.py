@@ -26,7 +26,14 @@ if TYPE_CHECKING:
     from exactcap.cages.analysis import GlobalResults
     from exactcap.cages.capture import GlobalOpenings, Opening
 
-__all__ = ["add_openings", "convergence_document", "global_table", "opening_document"]
+__all__ = [
+    "add_openings",
+    "convergence_document",
+    "global_table",
+    "opening_document",
+    "opening_keys",
+    "opening_rows",
+]
 
 
 def global_table(analysis: Analysis, results: GlobalResults) -> list[str]:
@@ -94,13 +101,31 @@ def convergence_document(openings: GlobalOpenings, ranked: Sequence[Grasp]) -> d
     return document
 
 
+def opening_rows(results: GlobalResults) -> list[int]:
+    """The rows whose documents :func:`opening_keys` adds to, ascending: the ranked
+    grasps (the first rows) and the immobilizing stretching ones. O(g log g)."""
+    return sorted(set(range(len(results.squeezing))) | set(results.release))
+
+
+def opening_keys(results: GlobalResults, ranked: Sequence[Grasp], row: int) -> dict[str, Any]:
+    """The keys ``--global`` adds to row ``row``'s grasp document, in document order:
+    ``capture`` and ``convergence`` for a ranked grasp, ``release`` for an immobilizing
+    stretching one (none for the others). O(1)."""
+    keys: dict[str, Any] = {}
+    if row < len(results.squeezing):
+        openings = results.squeezing[row]
+        keys["capture"] = opening_document(openings.capture)
+        keys["convergence"] = convergence_document(openings, ranked)
+    release = results.release.get(row)
+    if release is not None:
+        keys["release"] = opening_document(release)
+    return keys
+
+
 def add_openings(
     documents: list[dict[str, Any]], results: GlobalResults, ranked: Sequence[Grasp]
 ) -> None:
     """Add ``capture`` and ``convergence`` to the ranked grasps' documents (the first ones)
-    and ``release`` to the immobilizing stretching ones'. O(g)."""
-    for row, openings in enumerate(results.squeezing):
-        documents[row]["capture"] = opening_document(openings.capture)
-        documents[row]["convergence"] = convergence_document(openings, ranked)
-    for row, opening in results.release.items():
-        documents[row]["release"] = opening_document(opening)
+    and ``release`` to the immobilizing stretching ones' (:func:`opening_keys`). O(g)."""
+    for row in opening_rows(results):
+        documents[row].update(opening_keys(results, ranked, row))

@@ -8,6 +8,7 @@ deterministic. With the whole-polygon openings (``--global``) the tables and doc
 
 from __future__ import annotations
 
+import bisect
 import io
 from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING, Any
@@ -250,11 +251,15 @@ def json_fallback(document: dict[str, Any]) -> str:
 
 
 def write_analysis_json(
-    analysis: Analysis, write: Callable[[str], Any], limit: int | None = None
+    analysis: Analysis,
+    write: Callable[[str], Any],
+    limit: int | None = None,
+    global_results: GlobalResults | None = None,
 ) -> None:
-    """``analyse --json`` in pieces: exactly the text of ``dumps(analysis_document(a))``,
-    written from the grasp table (:mod:`exactcap.reports.table_writer`) a block of rows at
-    a time, so memory holds one block. O(1) integer work a row. With ``limit``, the list
+    """``analyse --json`` in pieces: exactly the text of ``dumps(analysis_document(a,
+    global_results))``, written from the grasp table (:mod:`exactcap.reports.table_writer`)
+    a block of rows at a time, so memory holds one block. O(1) integer work a row; a row
+    with ``--global`` openings is written from its document. With ``limit``, the list
     holds the first ``limit`` grasps of the output order (the counts are of all)."""
     table, ring = analysis.table, analysis.polygon.ring
     document = analysis_document_header(analysis)
@@ -271,13 +276,40 @@ def write_analysis_json(
 
     rows, pieces = TableRows(texts, table), JsonPieces(texts, INDENTED)
     total = len(table) if limit is None else min(limit, len(table))
+    with_openings = _with_openings(analysis, global_results)
     with task("writing JSON (grasps)", total) as advance:
+        first = 0
         for number, block in enumerate(json_texts(rows, pieces, fallback, limit)):
+            with_openings(first, block)
             if number:  # written apart: a block's text is megabytes, not copied again
                 write(",\n")
             write(",\n".join(block))
             advance(len(block))
+            first += len(block)
     write("\n  ]" + text[cut + 2 :])
+
+
+def _with_openings(
+    analysis: Analysis, global_results: GlobalResults | None
+) -> Callable[[int, list[str]], None]:
+    """Rewrites, in a block of texts from row ``first`` on, the rows that ``--global``
+    adds openings to (:func:`exactcap.reports.cages.opening_keys`), from their documents."""
+    if global_results is None:
+        return lambda first, block: None
+    from exactcap.reports.cages import opening_keys, opening_rows
+
+    table, ring, ranked = analysis.table, analysis.polygon.ring, analysis.ranked
+    results = global_results
+    special = opening_rows(results)
+
+    def rewrite(first: int, block: list[str]) -> None:
+        start = bisect.bisect_left(special, first)
+        for row in special[start : bisect.bisect_left(special, first + len(block))]:
+            document = grasp_document(table.grasp(ring, row))
+            document.update(opening_keys(results, ranked, row))
+            block[row - first] = json_fallback(document)
+
+    return rewrite
 
 
 def analysis_document_header(analysis: Analysis) -> dict[str, Any]:

@@ -173,3 +173,47 @@ def test_top_lists_the_first_grasps_and_counts_all() -> None:
     none = io.StringIO()
     write_analysis_json(analysis, none.write, limit=0)
     assert json.loads(none.getvalue())["grasps"] == []
+
+
+def global_both(polygon: Polygon, limit: int | None = None) -> tuple[str, str]:
+    from exactcap.cages.analysis import global_results
+
+    analysis = analyse(polygon)
+    results = global_results(analysis)
+    stream = io.StringIO()
+    write_analysis_json(analysis, stream.write, limit, results)
+    document = analysis_document(analysis, results)
+    if limit is not None:
+        document["grasps"] = document["grasps"][:limit]
+    return stream.getvalue(), dumps(document)
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_global_openings_on_the_examples(path: object) -> None:
+    """``--global --json`` streams too: the rows with openings (ranked grasps, immobilizing
+    stretching ones) are written from their documents, the rest from the table."""
+    try:
+        polygon = load_polygon(path)  # type: ignore[arg-type]
+    except Exception:
+        polygon = load_polygon(path, merge_collinear=True)  # type: ignore[arg-type]
+    fast, reference = global_both(polygon)
+    assert fast == reference
+    fast, reference = global_both(polygon, 1)
+    assert fast == reference
+
+
+def test_global_openings_across_blocks(monkeypatch: pytest.MonkeyPatch) -> None:
+    """With blocks of 64 rows, a star's 330 ranked grasps span six blocks, and ``--top``
+    cuts inside one; the dovetail's release openings are among stretching rows."""
+    from benchmarks.polygons import random_star_polygon
+    from exactcap.reports import table_writer
+
+    monkeypatch.setattr(table_writer, "BLOCK_ROWS", 64)
+    polygon = Polygon(random_star_polygon(90, seed=4))
+    fast, reference = global_both(polygon)
+    assert fast == reference and fast.count('"capture"') == 330
+    for limit in (3, 64, 64 * 3 + 5):
+        fast, reference = global_both(polygon, limit)
+        assert fast == reference
+    fast, reference = global_both(load_polygon(ROOT / "examples" / "dovetail.json"))
+    assert fast == reference and '"release"' in fast
