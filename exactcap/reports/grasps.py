@@ -182,11 +182,26 @@ def _write_lines(table: TextTable, write: Callable[[str], Any]) -> None:
     block: list[str] = []
     for line in table.lines():
         block.append(line)
-        if len(block) == 4096:
+        if len(block) == WRITE_ROWS:
             write("\n".join(block) + "\n")
             block = []
     if block:
         write("\n".join(block) + "\n")
+
+
+#: Rows joined into one write: some 10-60 kB of text, under glibc's 128 KiB threshold for
+#: mapping memory, so each joined string (and its encoding) reuses heap memory. Whole
+#: blocks of 4096 rows (2.4 MB) were mapped and faulted in afresh every time: 12,700 page
+#: faults of the writer's 16,000 at n = 600 (``analyse --json``).
+WRITE_ROWS = 96
+
+
+def write_joined(write: Callable[[str], Any], texts: list[str], separator: str) -> None:
+    """``write(separator.join(texts))`` in pieces of :data:`WRITE_ROWS` texts. O(len)."""
+    for start in range(0, len(texts), WRITE_ROWS):
+        if start:
+            write(separator)
+        write(separator.join(texts[start : start + WRITE_ROWS]))
 
 
 def _interval(interval: CapturingInterval) -> dict[str, Any]:
@@ -281,9 +296,9 @@ def write_analysis_json(
         first = 0
         for number, block in enumerate(json_texts(rows, pieces, fallback, limit)):
             with_openings(first, block)
-            if number:  # written apart: a block's text is megabytes, not copied again
+            if number:
                 write(",\n")
-            write(",\n".join(block))
+            write_joined(write, block, ",\n")
             advance(len(block))
             first += len(block)
     write("\n  ]" + text[cut + 2 :])
@@ -369,7 +384,7 @@ def write_analysis_jsonl(
             return compact_dumps(grasp_document(table.grasp(ring, row)))
 
         for block in json_texts(TableRows(texts, table), pieces, fallback):
-            write("\n".join(block))  # the newline apart: not a copy of the block's text
+            write_joined(write, block, "\n")
             write("\n")
         for kind, by_type in count_grasps([table], include_stretching, types).items():
             for grasp_type, count in by_type.items():
