@@ -8,10 +8,12 @@ import math
 import struct
 
 import numpy as np
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from exactcap.reports import float_texts
 from exactcap.reports.float_texts import POSITIONAL, float_reprs
 
 
@@ -103,3 +105,13 @@ def test_every_double_as_repr(values: np.ndarray) -> None:
 def test_every_bit_pattern_as_repr(bits: int) -> None:
     (value,) = struct.unpack("<d", bits.to_bytes(8, "little"))
     assert float_reprs(np.array([value])) == [repr(value)]
+
+
+def test_the_installed_orjson_agrees_and_a_disagreeing_one_is_not_used(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    assert float_texts.ORJSON_AGREES  # else every column would take the slow path
+    monkeypatch.setattr(float_texts, "ORJSON_AGREES", False)
+    monkeypatch.setattr(float_texts, "_orjson_texts", lambda column: ["wrong"] * len(column))
+    values = np.array([0.1, 629737.2776467977, 1e-05])
+    assert float_reprs(values) == ["0.1", "629737.2776467977", "1e-05"]
