@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 from exactcap._version import __version__
 from exactcap.arithmetic.radicals import nearest_float_sqrt
 from exactcap.arithmetic.rationals import format_point, format_rational
+from exactcap.errors import InvariantError
 from exactcap.geometry.polygon import Point, Polygon
 from exactcap.grasps.analysis import Analysis, count_grasps
 from exactcap.grasps.equilibrium import GraspKind
@@ -273,8 +274,8 @@ def write_analysis_json(
 ) -> None:
     """``analyse --json`` in pieces: exactly the text of ``dumps(analysis_document(a,
     global_results))``, written from the grasp table (:mod:`exactcap.reports.table_writer`)
-    a block of rows at a time, so memory holds one block. O(1) integer work a row; a row
-    with ``--global`` openings is written from its document. With ``limit``, the list
+    a block of rows at a time, so memory holds one block. O(1) integer work a row; ``--global``
+    openings are added to a row's text from their own document. With ``limit``, the list
     holds the first ``limit`` grasps of the output order (the counts are of all)."""
     table, ring = analysis.table, analysis.polygon.ring
     document = analysis_document_header(analysis)
@@ -291,11 +292,11 @@ def write_analysis_json(
 
     rows, pieces = TableRows(texts, table), JsonPieces(texts, INDENTED)
     total = len(table) if limit is None else min(limit, len(table))
-    with_openings = _with_openings(analysis, global_results)
+    insert_openings = _with_openings(analysis, global_results)
     with task("writing JSON (grasps)", total) as advance:
         first = 0
         for number, block in enumerate(json_texts(rows, pieces, fallback, limit)):
-            with_openings(first, block)
+            insert_openings(first, block)
             if number:
                 write(",\n")
             write_joined(write, block, ",\n")
@@ -304,25 +305,33 @@ def write_analysis_json(
     write("\n  ]" + text[cut + 2 :])
 
 
+#: How a grasp's text ends in the indented list (its closing brace).
+_GRASP_END = "\n    }"
+
+
 def _with_openings(
     analysis: Analysis, global_results: GlobalResults | None
 ) -> Callable[[int, list[str]], None]:
-    """Rewrites, in a block of texts from row ``first`` on, the rows that ``--global``
-    adds openings to (:func:`exactcap.reports.cages.opening_keys`), from their documents."""
+    """Adds, in a block of texts from row ``first`` on, the keys that ``--global`` adds to
+    a grasp (:func:`exactcap.reports.cages.opening_keys`) before each such grasp's closing
+    brace. O(1) a row with openings, and a bisection a block."""
     if global_results is None:
         return lambda first, block: None
     from exactcap.reports.cages import opening_keys, opening_rows
 
-    table, ring, ranked = analysis.table, analysis.polygon.ring, analysis.ranked
-    results = global_results
+    ranked, results = analysis.ranked, global_results
     special = opening_rows(results)
 
     def rewrite(first: int, block: list[str]) -> None:
         start = bisect.bisect_left(special, first)
         for row in special[start : bisect.bisect_left(special, first + len(block))]:
-            document = grasp_document(table.grasp(ring, row))
-            document.update(opening_keys(results, ranked, row))
-            block[row - first] = json_fallback(document)
+            # the grasp's keys are the table's text up to its closing "\n    }"; the
+            # openings' keys are their own document's lines, indented one level more
+            text = block[row - first]
+            if not text.endswith(_GRASP_END):
+                raise InvariantError(f"grasp {row}'s JSON does not end with its brace")
+            keys = dumps(opening_keys(results, ranked, row))[2:-3].replace("\n", "\n    ")
+            block[row - first] = f"{text[: -len(_GRASP_END)]},\n    {keys}{_GRASP_END}"
 
     return rewrite
 
