@@ -179,21 +179,10 @@ def write_report(
     write("\n".join(lines) + "\n")
 
 
-def _write_lines(table: TextTable, write: Callable[[str], Any]) -> None:
-    block: list[str] = []
-    for line in table.lines():
-        block.append(line)
-        if len(block) == WRITE_ROWS:
-            write("\n".join(block) + "\n")
-            block = []
-    if block:
-        write("\n".join(block) + "\n")
-
-
 #: Rows joined into one write: some 10-60 kB of text, under glibc's 128 KiB threshold for
 #: mapping memory, so each joined string (and its encoding) reuses heap memory. Whole
-#: blocks of 4096 rows (2.4 MB) were mapped and faulted in afresh every time: 12,700 page
-#: faults of the writer's 16,000 at n = 600 (``analyse --json``).
+#: blocks of 4096 rows (2.4 MB) were mapped and faulted in afresh every time: the writer
+#: took 12,700 page faults at n = 600 (``analyse --json``), 2,200 in pieces.
 WRITE_ROWS = 96
 
 
@@ -203,6 +192,17 @@ def write_joined(write: Callable[[str], Any], texts: list[str], separator: str) 
         if start:
             write(separator)
         write(separator.join(texts[start : start + WRITE_ROWS]))
+
+
+def _write_lines(table: TextTable, write: Callable[[str], Any]) -> None:
+    block: list[str] = []
+    for line in table.lines():
+        block.append(line)
+        if len(block) == WRITE_ROWS:
+            write("\n".join(block) + "\n")
+            block = []
+    if block:
+        write("\n".join(block) + "\n")
 
 
 def _interval(interval: CapturingInterval) -> dict[str, Any]:
@@ -312,9 +312,9 @@ _GRASP_END = "\n    }"
 def _with_openings(
     analysis: Analysis, global_results: GlobalResults | None
 ) -> Callable[[int, list[str]], None]:
-    """Adds, in a block of texts from row ``first`` on, the keys that ``--global`` adds to
-    a grasp (:func:`exactcap.reports.cages.opening_keys`) before each such grasp's closing
-    brace. O(1) a row with openings, and a bisection a block."""
+    """``insert(first, block)``: in a block of texts from row ``first`` on, adds the keys
+    that ``--global`` gives a grasp (:func:`exactcap.reports.cages.opening_keys`) before
+    each such grasp's closing brace. O(1) a row with openings, a bisection a block."""
     if global_results is None:
         return lambda first, block: None
     from exactcap.reports.cages import opening_keys, opening_rows
