@@ -49,6 +49,12 @@ class GraspTable:
     lo2: np.ndarray
     hi2: np.ndarray
     exact: dict[int, CapturingInterval] = field(default_factory=dict)
+    #: intervals built from witnesses on demand (:meth:`interval`), kept apart from
+    #: ``exact``: the writers and the ranking read ``exact`` as the rows the engine's
+    #: fallback computed, which carry no proven float values
+    built: dict[int, CapturingInterval] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def __len__(self) -> int:
         return len(self.shape)
@@ -97,6 +103,8 @@ class GraspTable:
             return None
         cached = self.exact.get(row)
         if cached is None:
+            cached = self.built.get(row)
+        if cached is None:
             cached = interval_from_witness(
                 ring,
                 SHAPES[int(self.shape[row])],
@@ -104,7 +112,7 @@ class GraspTable:
                 int(self.second[row]),
                 int(self.witness[row]),
             )
-            self.exact[row] = cached
+            self.built[row] = cached
         return cached
 
     def grasp(self, ring: Ring, row: int) -> Grasp:

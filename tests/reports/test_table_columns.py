@@ -63,3 +63,23 @@ def test_large_or_fractional_frames_take_the_row_path() -> None:
         table = analyse(polygon).table
         rows = TableRows(RingTexts(polygon.ring), table)
         assert computed_rows(rows, 0, len(table)) == ([], [])
+
+
+def test_exact_grasps_built_on_demand_leave_the_rows_to_the_columns() -> None:
+    """Building grasps (``--global`` reads the ranked ones, a fallback builds its row)
+    caches their intervals apart from the engine's exact rows, so the columns still
+    compute those rows: before, 12,969 rows of a 600-vertex star fell back after one
+    ``--global --json``."""
+    polygon = Polygon(random_star_polygon(120, seed=8))
+    analysis = analyse(polygon)
+    table = analysis.table
+    before = compare(polygon)
+    ranked = list(analysis.ranked)  # builds every ranked grasp and its interval
+    assert len(ranked) > 50 and all(grasp.interval is not None for grasp in ranked)
+    assert table.exact == {} and len(table.built) == len(ranked)
+    rows = TableRows(RingTexts(polygon.ring), table)
+    computed = sum(
+        len(computed_rows(rows, block, min(len(table), block + BLOCK_ROWS))[0])
+        for block in range(0, len(table), BLOCK_ROWS)
+    )
+    assert computed == before[0] == before[1]
