@@ -190,8 +190,9 @@ def global_both(polygon: Polygon, limit: int | None = None) -> tuple[str, str]:
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
 def test_global_openings_on_the_examples(path: object) -> None:
-    """``--global --json`` streams too: the rows with openings (ranked grasps, immobilizing
-    stretching ones) are written from their documents, the rest from the table."""
+    """``--global --json`` streams too: every row comes from the table, and the rows with
+    openings (ranked grasps, immobilizing stretching ones) get the openings' keys from
+    their own documents, before the row's closing brace."""
     try:
         polygon = load_polygon(path)  # type: ignore[arg-type]
     except Exception:
