@@ -382,10 +382,10 @@ def _upper_ends(bracket_round: BracketRound, indices: Sequence[int]) -> list[Cap
     marks = bracket_round.marks
     pieces = [bracket_round.outer_pieces[k] for k in indices]
     levels = escape_levels(bracket_round.outer_cover, pieces, order=bracket_round.outer_order)
-    tower = marks.boundary.tower
+    tower, clear = marks.boundary.tower, marks.clear or []
     out: list[CaptureEnd | None] = []
     for index, piece in zip(indices, pieces, strict=True):
-        if not (marks.clear or [])[index]:
+        if not clear[index]:
             out.append(None)
             continue
         grasp, moved = marks.grasps[index], bracket_round.moved[index]

@@ -64,7 +64,6 @@ def float_reprs(values: np.ndarray) -> list[str]:
     magnitude = np.abs(column)
     low, high = POSITIONAL
     outside = np.flatnonzero(~((magnitude >= low) & (magnitude < high)))
-    if len(outside):
-        for i, value in zip(outside.tolist(), column[outside].tolist(), strict=True):
-            spelled[i] = repr(value)
+    for i, value in zip(outside.tolist(), column[outside].tolist(), strict=True):
+        spelled[i] = repr(value)
     return spelled
