@@ -138,12 +138,13 @@ def measure(
 ) -> Measured:
     """Run the command, its library call and the plain analysis in turn, ``repeat`` times:
     on a shared machine whose speed drifts, each ratio compares runs seconds apart."""
-    api, plain = api_job(kind, path, types), api_job("analyse", path, types)
+    api = api_job(kind, path, types)
+    plain = api if kind == "analyse" else api_job("analyse", path, types)
     cli_runs, api_runs, plain_runs = [], [], []
     for _ in range(repeat):
         cli_runs.append(cli_run(command))
         api_runs.append(cpu_seconds(api))
-        plain_runs.append(api_runs[-1] if kind == "analyse" else cpu_seconds(plain))
+        plain_runs.append(api_runs[-1] if plain is api else cpu_seconds(plain))
     return Measured(
         cli=min(cpu for cpu, _ in cli_runs),
         api=min(api_runs),
