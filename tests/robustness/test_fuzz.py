@@ -300,7 +300,9 @@ def test_settings_and_the_loaded_profile_are_honoured() -> None:
 def test_without_a_seed_the_example_database_replays_a_counterexample_first() -> None:
     database = InMemoryExampleDatabase()
     with_database = settings(database=database, max_examples=50, derandomize=False)
-    first = fuzz(inclusive, settings=with_database, seed=None)
+    # the first, unseeded search must find the bug: 50 examples missed it in 1 of 225 runs
+    # (a CI run hit that), so it may search longer; it stops at the first decisive finding
+    first = fuzz(inclusive, settings=settings(with_database, max_examples=1000), seed=None)
     assert first.findings[0].examples > 1 and database.data  # saved
     second = fuzz(inclusive, settings=with_database, seed=None)
     assert second.findings[0].examples == 1 and "no seed" in str(second)
